@@ -1,0 +1,34 @@
+"""quatlib: quaternions for 3D orientation as numpy arrays.
+
+Conventions (the same in every function):
+
+- A quaternion is a float64 array of shape (..., 4), scalar first: [w, x, y, z] = w + xi + yj + zk.
+- Hamilton's multiplication rules: i^2 = j^2 = k^2 = ijk = -1, so ij = k (not JPL's ij = -k).
+- Rotations are active and act on column vectors: v' = M v = q v q^-1.
+- multiply(p, q) applies q first, then p, as a matrix product P Q does.
+- q and -q are the same rotation; canonical(q) picks the one with w >= 0.
+- Every function broadcasts over leading axes, returns new arrays, and raises ValueError
+  with the offending shape or value for bad input.
+"""
+
+from .algebra import multiply, conjugate, inverse, norm, normalize, dot, exp, log, power
+from .rotations import identity, from_axis_angle, to_axis_angle, rotate, angle_between, canonical
+from .matrices import to_matrix, from_matrix, from_matrix_naive
+from .euler import from_euler, to_euler
+from .interpolation import lerp, nlerp, slerp, squad, squad_controls, align_signs, interpolate
+from .velocity import angular_velocity
+from .projection import stereographic, from_stereographic
+from .quaternion import Quaternion, format_quaternion
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "multiply", "conjugate", "inverse", "norm", "normalize", "dot", "exp", "log", "power",
+    "identity", "from_axis_angle", "to_axis_angle", "rotate", "angle_between", "canonical",
+    "to_matrix", "from_matrix", "from_matrix_naive",
+    "from_euler", "to_euler",
+    "lerp", "nlerp", "slerp", "squad", "squad_controls", "align_signs", "interpolate",
+    "angular_velocity",
+    "stereographic", "from_stereographic",
+    "Quaternion", "format_quaternion",
+]

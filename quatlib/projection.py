@@ -1,0 +1,48 @@
+"""Stereographic projection of the unit 3-sphere of quaternions into ordinary 3D space.
+
+We cannot draw S^3, the unit quaternions, directly. Projecting from the pole w = -1 onto the
+hyperplane w = 0 maps it one-to-one onto R^3 (the pole goes to infinity)::
+
+    [w, x, y, z]  ->  (x, y, z) / (1 + w)
+
+The identity [1, 0, 0, 0] lands at the origin; rotations by angle theta about axis a land at
+a tan(theta / 4), so the unit sphere is where the 180-degree rotations go. The projection keeps
+angles and sends circles to circles (or to straight lines when they pass through the pole), so a
+great arc traced by slerp is drawn as an arc of a circle.
+"""
+
+import numpy as np
+
+from ._checks import TINY, as_quaternion, as_vector, squared_norm
+from .algebra import normalize
+
+
+def stereographic(q):
+    """Project unit quaternions (..., 4) to points (..., 3): (x, y, z) / (1 + w).
+
+    q is normalised first. The pole q = -1 (w = -1) has no image and raises ValueError.
+
+    >>> stereographic([1, 0, 0, 0])                       # the identity goes to the origin
+    array([0., 0., 0.])
+    >>> stereographic([0, 0, 0, 1])                       # 180 degrees about z: on the unit sphere
+    array([0., 0., 1.])
+    """
+    q = normalize(q)
+    denominator = 1.0 + q[..., 0]
+    if np.any(denominator <= TINY):
+        raise ValueError("q = -1 is the projection pole: it has no image in R^3 "
+                         "(use -q, the same rotation, to draw it at the origin)")
+    return q[..., 1:] / denominator[..., np.newaxis]
+
+
+def from_stereographic(p):
+    """Inverse projection: points (..., 3) back to unit quaternions (..., 4)::
+
+        p -> [ (1 - |p|^2) / (1 + |p|^2),  2 p / (1 + |p|^2) ]
+
+    >>> from_stereographic([0, 0, 1])
+    array([0., 0., 0., 1.])
+    """
+    p = as_vector(p, "p")
+    p2 = squared_norm(p)[..., np.newaxis]
+    return np.concatenate([(1.0 - p2), 2.0 * p], axis=-1) / (1.0 + p2)
