@@ -3,11 +3,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-
-# Headless rendering: pyvista off-screen, matplotlib without a window.
-export PYVISTA_OFF_SCREEN := true
-export PYVISTA_JUPYTER_BACKEND := static
-export MPLBACKEND := Agg
+BENCH_STAMP := $(VENV)/.bench-installed
 
 .PHONY: test lab notebooks bench clean
 
@@ -15,19 +11,24 @@ export MPLBACKEND := Agg
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
+
+$(BENCH_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	touch $(BENCH_STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# Token authentication stays on: open the URL with ?token=... that JupyterLab prints.
 lab: $(STAMP)
 	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks
 
 notebooks: $(STAMP)
 	$(BIN)/python scripts/execute_notebooks.py notebooks/*.ipynb
 
-bench: $(STAMP)
+bench: $(BENCH_STAMP)
 	$(BIN)/python benchmarks/bench.py
 
 clean:

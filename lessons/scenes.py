@@ -1,0 +1,113 @@
+"""PyVista scenes for the lessons: the airplane that ships inside pyvista, rotated by quaternions.
+
+Everything renders off-screen (see `lessons.headless`) into small images. The airplane is put in
+a body frame that makes rotations easy to read: nose along +x, left wing along +y, up along +z,
+centred at the origin, two units long.
+"""
+
+import io
+from functools import lru_cache
+
+import numpy as np
+from PIL import Image
+
+from .headless import configure
+
+configure()
+
+import pyvista as pv  # noqa: E402  (after configure, so VTK sees the settings)
+from pyvista import examples  # noqa: E402
+
+import quatlib  # noqa: E402
+
+WINDOW = (600, 400)
+CAMERA = [(4.2, -5.1, 2.9), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+AXIS_COLORS = ("crimson", "seagreen", "royalblue")          # x, y, z
+# The shipped model has its nose at -y and its wings along x; this turns it into the body frame.
+_MODEL_TO_BODY = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+
+
+@lru_cache(maxsize=1)
+def _airplane_in_body_frame():
+    model = examples.load_airplane()            # a file inside the pyvista package: no download
+    points = np.asarray(model.points, dtype=np.float64)
+    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+    body = (points - centre) @ _MODEL_TO_BODY.T
+    body *= 2.0 / np.ptp(body[:, 0])
+    mesh = model.copy()
+    mesh.points = body
+    return mesh
+
+
+def airplane():
+    """A fresh copy of the airplane mesh in its body frame (nose +x, left wing +y, up +z)."""
+    return _airplane_in_body_frame().copy()
+
+
+def homogeneous(q):
+    """4x4 homogeneous matrix of the rotation q, as VTK actors take it."""
+    matrix = np.eye(4)
+    matrix[:3, :3] = quatlib.to_matrix(q)
+    return matrix
+
+
+def new_plotter(shape=(1, 1), window_size=WINDOW):
+    """An off-screen plotter with a white background and the lessons' fixed camera."""
+    plotter = pv.Plotter(shape=shape, off_screen=True, window_size=list(window_size),
+                         border=False)
+    plotter.set_background("white")
+    return plotter
+
+
+def finish_view(plotter, title=None, camera=CAMERA):
+    """Fixed camera, a small xyz triad in the corner, an optional title."""
+    plotter.camera_position = camera
+    plotter.add_axes(color="black", line_width=3)
+    if title:
+        plotter.add_text(title, font_size=10, color="black", position="upper_edge")
+
+
+def add_airplane(plotter, q=None, color="lightsteelblue", opacity=1.0):
+    """Add the airplane rotated by q (identity if None); returns the actor.
+
+    Moving it later is cheap: ``actor.user_matrix = homogeneous(q)``.
+    """
+    actor = plotter.add_mesh(airplane(), color=color, opacity=opacity, smooth_shading=True)
+    actor.user_matrix = homogeneous(quatlib.identity() if q is None else q)
+    return actor
+
+
+def add_body_axes(plotter, q=None, length=1.25):
+    """Arrows along the rotated body axes (x red, y green, z blue)."""
+    q = quatlib.identity() if q is None else q
+    for axis, color in zip(np.eye(3), AXIS_COLORS):
+        direction = quatlib.rotate(q, axis)
+        arrow = pv.Arrow(start=(0, 0, 0), direction=direction, scale=length, tip_length=0.12,
+                         tip_radius=0.04, shaft_radius=0.012)
+        plotter.add_mesh(arrow, color=color)
+
+
+def add_rotation_axis(plotter, axis, length=1.55, color="darkorange"):
+    """A thick line through the origin along `axis`, with an arrow head at the positive end."""
+    axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    plotter.add_mesh(pv.Line(-length * axis, length * axis), color=color, line_width=4)
+    plotter.add_mesh(pv.Cone(center=length * axis, direction=axis, height=0.25, radius=0.08),
+                     color=color)
+
+
+def render(plotter, path=None):
+    """Render and return the image (H, W, 3) uint8; also written to `path` if given."""
+    plotter.render()
+    return plotter.screenshot(path, return_img=True)
+
+
+def snapshot(plotter, path=None):
+    """The current view as a PIL image: the last line of a cell displays it as a PNG."""
+    return Image.fromarray(render(plotter, path))
+
+
+def png_bytes(plotter):
+    """The current view as PNG bytes (for an ipywidgets.Image)."""
+    buffer = io.BytesIO()
+    snapshot(plotter).save(buffer, format="PNG")
+    return buffer.getvalue()
