@@ -6,6 +6,7 @@ scalar first, with Hamilton's rules i^2 = j^2 = k^2 = ijk = -1 (so ij = k).
 
 import numpy as np
 
+from ._blocks import in_blocks
 from ._checks import as_parameter, as_quaternion, require_nonzero, squared_norm
 
 _CONJUGATE_SIGNS = np.array([1.0, -1.0, -1.0, -1.0])
@@ -27,8 +28,11 @@ def multiply(p, q):
     >>> multiply(j, i)          # ji = -k: the product does not commute
     array([ 0.,  0.,  0., -1.])
     """
-    p = as_quaternion(p, "p")
-    q = as_quaternion(q, "q")
+    return in_blocks(_hamilton_product, (as_quaternion(p, "p"), as_quaternion(q, "q")),
+                     (1, 1), (4,))
+
+
+def _hamilton_product(p, q):
     s, v1, v2, v3 = p[..., 0], p[..., 1], p[..., 2], p[..., 3]
     s_, u1, u2, u3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     out = np.empty(np.broadcast_shapes(p.shape, q.shape))
@@ -105,7 +109,10 @@ def exp(q):
     >>> np.round(exp([0, np.pi / 4, 0, 0]), 4)   # 90 degrees about x
     array([0.7071, 0.7071, 0.    , 0.    ])
     """
-    q = as_quaternion(q)
+    return in_blocks(_exp, (as_quaternion(q),), (1,), (4,))
+
+
+def _exp(q):
     s, v = q[..., 0], q[..., 1:]
     angle = np.sqrt(squared_norm(v))
     scale = np.exp(s)
@@ -129,9 +136,13 @@ def log(q):
     array([0.    , 0.    , 0.    , 1.5708])
     """
     q = as_quaternion(q)
+    require_nonzero(squared_norm(q), "q", "the logarithm of zero is -infinity")
+    return in_blocks(_log, (q,), (1,), (4,))
+
+
+def _log(q):
     s, v = q[..., 0], q[..., 1:]
     n2 = squared_norm(q)
-    require_nonzero(n2, "q", "the logarithm of zero is -infinity")
     vector_length = np.sqrt(squared_norm(v))
     half_angle = np.arctan2(vector_length, s)
     # atan2(|v|, s) / |v|, with its limit 1/s as v -> 0 (s > 0).

@@ -6,7 +6,8 @@ quaternions of shape (4,) gives a path of shape (len(t), 4).
 
 import numpy as np
 
-from ._checks import as_parameter, as_quaternion, squared_norm
+from ._blocks import in_blocks
+from ._checks import as_parameter, as_quaternion, require_nonzero, squared_norm
 from .algebra import multiply, inverse, exp, log, normalize, dot
 
 ANTIPODAL_TOLERANCE = 1e-12
@@ -68,8 +69,24 @@ def slerp(a, b, t, shortest=True):
     >>> slerp(a, b, np.linspace(0, 1, 50)).shape
     (50, 4)
     """
-    a = normalize(as_quaternion(a, "a"))
-    b = normalize(as_quaternion(b, "b"))
+    a = _nonzero(a, "a")
+    b = _nonzero(b, "b")
+    t = np.asarray(t, dtype=np.float64)
+    return in_blocks(lambda *block: _slerp(*block, shortest), (a, b, t), (1, 1, 0), (4,))
+
+
+def _nonzero(q, name):
+    q = as_quaternion(q, name)
+    require_nonzero(squared_norm(q), name, "interpolation needs nonzero quaternions")
+    return q
+
+
+def _unit(q):
+    return q / np.sqrt(squared_norm(q))[..., np.newaxis]
+
+
+def _slerp(a, b, t, shortest):
+    a, b = _unit(a), _unit(b)
     if shortest:
         b = _same_hemisphere(a, b)
     gap = np.sqrt(squared_norm(a - b))
@@ -78,7 +95,7 @@ def slerp(a, b, t, shortest=True):
         raise ValueError("slerp with shortest=False between antipodal quaternions (a = -b) is "
                          "undefined: every great half-circle joins them")
     theta = (2.0 * np.arctan2(gap, span))[..., np.newaxis]
-    t = as_parameter(t)
+    t = t[..., np.newaxis]
     # sin(u theta) / sin(theta) = u sinc(u theta / pi) / sinc(theta / pi): exact as theta -> 0.
     sinc_theta = np.sinc(theta / np.pi)
     weight_a = (1.0 - t) * np.sinc((1.0 - t) * theta / np.pi) / sinc_theta
@@ -86,7 +103,7 @@ def slerp(a, b, t, shortest=True):
     path = weight_a * a + weight_b * b
     if np.any(theta > np.pi / 2):
         # The long way near theta = pi divides by a small sin(theta); restore unit length.
-        path = normalize(path)
+        path = _unit(path)
     return path
 
 
@@ -104,10 +121,15 @@ def squad(q0, q1, a0, a1, t):
     >>> bool(np.allclose(squad(q0, q1, q0, q1, 0.25), slerp(q0, q1, 0.25)))
     True
     """
+    arrays = [_nonzero(q, name) for q, name in ((q0, "q0"), (q1, "q1"), (a0, "a0"), (a1, "a1"))]
     t = np.asarray(t, dtype=np.float64)
-    keys = slerp(q0, q1, t, shortest=False)
-    controls = slerp(a0, a1, t, shortest=False)
-    return slerp(keys, controls, 2.0 * t * (1.0 - t), shortest=False)
+    return in_blocks(_squad, (*arrays, t), (1, 1, 1, 1, 0), (4,))
+
+
+def _squad(q0, q1, a0, a1, t):
+    keys = _slerp(q0, q1, t, shortest=False)
+    controls = _slerp(a0, a1, t, shortest=False)
+    return _slerp(keys, controls, 2.0 * t * (1.0 - t), shortest=False)
 
 
 def align_signs(keys):
@@ -182,14 +204,18 @@ def interpolate(keys, s, method="slerp"):
     if np.any(outside):
         raise ValueError(f"s must lie in [0, {last}] (one unit per key); "
                          f"got {np.asarray(s)[outside].flat[0]!r}")
-    segment = np.minimum(np.floor(s).astype(np.intp), last - 1)
-    t = s - segment
-    start, end = keys[segment], keys[segment + 1]
-    if method == "lerp":
-        return lerp(start, end, t)
-    if method == "nlerp":
-        return nlerp(start, end, t, shortest=False)
-    if method == "slerp":
-        return slerp(start, end, t, shortest=False)
-    controls = squad_controls(keys)
-    return squad(start, end, controls[segment], controls[segment + 1], t)
+    controls = squad_controls(keys) if method == "squad" else None
+
+    def segments(s):
+        i = np.minimum(np.floor(s).astype(np.intp), last - 1)
+        t = s - i
+        start, end = keys[i], keys[i + 1]
+        if method == "lerp":
+            return lerp(start, end, t)
+        if method == "nlerp":
+            return _unit(lerp(start, end, t))
+        if method == "slerp":
+            return _slerp(start, end, t, shortest=False)
+        return _squad(start, end, controls[i], controls[i + 1], t)
+
+    return in_blocks(segments, (s,), (0,), (4,))

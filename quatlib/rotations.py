@@ -11,6 +11,7 @@ q and -q are the same rotation (the double cover); `canonical` picks the one wit
 
 import numpy as np
 
+from ._blocks import in_blocks
 from ._checks import as_quaternion, as_vector, require_nonzero, squared_norm
 from .algebra import multiply, conjugate, normalize
 
@@ -87,7 +88,10 @@ def rotate(q, v):
     v = as_vector(v)
     n2 = squared_norm(q)
     require_nonzero(n2, "q", "a zero quaternion is not a rotation")
-    scale = 2.0 / n2
+    return in_blocks(_sandwich, (q, v, 2.0 / n2), (1, 1, 0), (3,))
+
+
+def _sandwich(q, v, scale):
     w, u1, u2, u3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     v1, v2, v3 = v[..., 0], v[..., 1], v[..., 2]
     # c = u x v, then v' = v + (2/|q|^2) (w c + u x c)
