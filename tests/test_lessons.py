@@ -1,0 +1,65 @@
+"""Tests of the notebooks' helpers: the airplane scene and the widgets, without a browser."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+import quatlib
+from lessons import scenes, widgets
+
+
+def test_airplane_body_frame():
+    points = np.asarray(scenes.airplane().points)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    assert_allclose(hi[0] - lo[0], 2.0)                    # two units nose to tail
+    assert_allclose((lo + hi) / 2, 0.0, atol=1e-6)         # centred
+    assert (hi[1] - lo[1]) > 1.5                           # wings span y
+    assert (hi[2] - lo[2]) < 0.5                           # flat in z
+    # The tail fin (the highest points) is at the back, -x: the nose points along +x.
+    fin = points[points[:, 2] > hi[2] - 0.1]
+    assert fin[:, 0].mean() < -0.5
+
+
+def test_airplane_returns_a_fresh_copy():
+    a = scenes.airplane()
+    a.points[:] = 0.0
+    assert np.ptp(np.asarray(scenes.airplane().points)[:, 0]) == pytest.approx(2.0)
+
+
+def test_homogeneous_matrix():
+    q = quatlib.from_axis_angle([1, 2, 3], 0.4)
+    h = scenes.homogeneous(q)
+    assert_allclose(h[:3, :3], quatlib.to_matrix(q))
+    assert_allclose(h[3], [0, 0, 0, 1]) and assert_allclose(h[:3, 3], 0)
+
+
+def test_render_shows_the_airplane():
+    plotter = scenes.new_plotter(window_size=(160, 112))
+    scenes.add_airplane(plotter)
+    scenes.finish_view(plotter)
+    image = scenes.render(plotter)
+    plotter.close()
+    assert image.shape == (112, 160, 3)
+    not_white = np.any(image < 200, axis=-1)
+    assert 0.02 < not_white.mean() < 0.6                   # something drawn, not a blank frame
+
+
+def test_describe_rotation_readout():
+    text = widgets.describe_rotation([0, 0, 1], 90, [1, 0, 0])
+    assert "q = 0.7071 + 0i + 0j + 0.7071k" in text
+    assert "[0.000, 1.000, 0.000]" in text                 # no "-0.000"
+
+
+def test_axis_angle_explorer_follows_its_slider():
+    explorer = widgets.axis_angle_explorer(axis=[1, 0, 0], vector=[0, 1, 0], render=False)
+    assert "q = 1 + 0i + 0j + 0k" in explorer.readout.value
+    explorer.angle.value = 90
+    assert "[0.000, 0.000, 1.000]" in explorer.readout.value
+    assert_allclose(explorer.rotation(), quatlib.from_axis_angle([1, 0, 0], np.pi / 2))
+
+
+def test_axis_angle_explorer_renders_a_new_image_per_angle():
+    explorer = widgets.axis_angle_explorer(axis=[0, 0, 1])
+    first = explorer.view.value
+    explorer.angle.value = 120
+    assert first[:8] == b"\x89PNG\r\n\x1a\n" and explorer.view.value != first
