@@ -95,6 +95,29 @@ def add_rotation_axis(plotter, axis, length=1.55, color="darkorange"):
                      color=color)
 
 
+def side_by_side(rotations, titles, axes=None, panel_size=(400, 400), ghost=False):
+    """Render the airplane once per rotation, in panels left to right; returns a PIL image.
+
+    `axes` optionally gives a rotation axis to draw in each panel (None for none); `ghost` adds
+    the unrotated airplane, faint, to every panel for reference.
+    """
+    n = len(rotations)
+    axes = [None] * n if axes is None else axes
+    plotter = new_plotter(shape=(1, n), window_size=(panel_size[0] * n, panel_size[1]))
+    for column, (q, title, axis) in enumerate(zip(rotations, titles, axes)):
+        plotter.subplot(0, column)
+        if ghost:
+            add_airplane(plotter, color="gainsboro", opacity=0.35)
+        add_airplane(plotter, q)
+        add_body_axes(plotter, q)
+        if axis is not None:
+            add_rotation_axis(plotter, axis)
+        finish_view(plotter, title)
+    image = snapshot(plotter)
+    plotter.close()
+    return image
+
+
 def render(plotter, path=None):
     """Render and return the image (H, W, 3) uint8; also written to `path` if given."""
     plotter.render()
