@@ -68,3 +68,89 @@ def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=Tru
     angle.observe(update, names="value")
     update()
     return explorer
+
+
+@dataclass
+class EulerExplorer:
+    """Yaw, pitch and roll sliders (intrinsic Z, Y, X), a readout and an airplane view."""
+
+    ui: widgets.VBox
+    yaw: widgets.FloatSlider
+    pitch: widgets.FloatSlider
+    roll: widgets.FloatSlider
+    readout: widgets.HTML
+    view: widgets.Image
+
+    def angles(self):
+        """[yaw, pitch, roll] in radians."""
+        return np.radians([self.yaw.value, self.pitch.value, self.roll.value])
+
+    def rotation(self):
+        return quatlib.from_euler("ZYX", self.angles())
+
+
+def slider_axes(yaw_pitch_roll):
+    """World-frame rotation axis (unit rows) that each of yaw, pitch, roll turns about.
+
+    Nudging one angle by h turns the body by a small rotation; its world-frame angular velocity,
+    from quatlib.angular_velocity, is the axis that slider drives.
+    """
+    angles = np.asarray(yaw_pitch_roll, dtype=float)
+    h = 1e-6
+    axes = []
+    for k in range(3):
+        step = np.zeros(3)
+        step[k] = h
+        path = quatlib.from_euler("ZYX", [angles - step, angles, angles + step])
+        axes.append(quatlib.angular_velocity(path, [-h, 0.0, h])[1])
+    axes = np.array(axes)
+    return axes / np.linalg.norm(axes, axis=1, keepdims=True)
+
+
+def yaw_roll_axis_angle(yaw_pitch_roll):
+    """Angle in degrees, in [0, 90], between the lines the yaw and roll sliders turn about."""
+    yaw_axis, _, roll_axis = slider_axes(yaw_pitch_roll)
+    cosine = min(1.0, abs(float(yaw_axis @ roll_axis)))
+    return float(np.degrees(np.arccos(cosine)))
+
+
+def describe_euler(yaw_pitch_roll_degrees):
+    """HTML readout for the Euler explorer, with a gimbal-lock warning near pitch = +-90."""
+    angles = np.radians(yaw_pitch_roll_degrees)
+    q = quatlib.from_euler("ZYX", angles)
+    gap = yaw_roll_axis_angle(angles)
+    text = (f"<code>q = {quatlib.format_quaternion(q)}</code><br>"
+            f"angle between the yaw and roll axes: <b>{format_number(gap, 1)} deg</b>")
+    if gap < 1.0:
+        text += " &mdash; <b>gimbal lock</b>: yaw and roll turn about the same line"
+    return text
+
+
+def euler_explorer(render=True):
+    """Drag yaw, pitch, roll (degrees); at pitch = +-90 yaw and roll do the same thing."""
+    def slider(name, limit):
+        return widgets.FloatSlider(value=0.0, min=-limit, max=limit, step=5.0,
+                                   description=f"{name} (deg)", continuous_update=False)
+
+    yaw, pitch, roll = slider("yaw", 180.0), slider("pitch", 90.0), slider("roll", 180.0)
+    readout = widgets.HTML()
+    view = widgets.Image(format="png")
+    explorer = EulerExplorer(widgets.VBox([yaw, pitch, roll, readout, view]),
+                             yaw, pitch, roll, readout, view)
+    if render:
+        from . import scenes
+
+        plotter = scenes.new_plotter(window_size=(480, 320))
+        actor = scenes.add_airplane(plotter)
+        scenes.finish_view(plotter)
+
+    def update(_change=None):
+        readout.value = describe_euler([yaw.value, pitch.value, roll.value])
+        if render:
+            actor.user_matrix = scenes.homogeneous(explorer.rotation())
+            view.value = scenes.png_bytes(plotter)
+
+    for control in (yaw, pitch, roll):
+        control.observe(update, names="value")
+    update()
+    return explorer
