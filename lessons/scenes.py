@@ -88,11 +88,15 @@ def add_body_axes(plotter, q=None, length=1.25):
 
 
 def add_rotation_axis(plotter, axis, length=1.55, color="darkorange"):
-    """A thick line through the origin along `axis`, with an arrow head at the positive end."""
+    """A thick line through the origin along `axis`, with an arrow head at the positive end.
+
+    Returns the two actors (line, head), so that a widget can turn them with ``user_matrix``.
+    """
     axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    plotter.add_mesh(pv.Line(-length * axis, length * axis), color=color, line_width=4)
-    plotter.add_mesh(pv.Cone(center=length * axis, direction=axis, height=0.25, radius=0.08),
-                     color=color)
+    line = plotter.add_mesh(pv.Line(-length * axis, length * axis), color=color, line_width=4)
+    head = plotter.add_mesh(pv.Cone(center=length * axis, direction=axis, height=0.25,
+                                    radius=0.08), color=color)
+    return line, head
 
 
 def side_by_side(rotations, titles, axes=None, panel_size=(400, 400), ghost=False):

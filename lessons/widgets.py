@@ -15,17 +15,32 @@ import quatlib
 
 @dataclass
 class AxisAngleExplorer:
-    """Slider for a rotation angle about a fixed axis, a text readout and an airplane view."""
+    """Slider for a rotation angle (and optionally the axis), a readout and an airplane view."""
 
     ui: widgets.VBox
     angle: widgets.FloatSlider
     readout: widgets.HTML
     view: widgets.Image
-    axis: np.ndarray
+    azimuth: widgets.FloatSlider = None
+    elevation: widgets.FloatSlider = None
+    fixed_axis: np.ndarray = None
+
+    def axis(self):
+        """The unit rotation axis currently chosen."""
+        if self.azimuth is None:
+            return self.fixed_axis
+        return axis_from_angles(self.azimuth.value, self.elevation.value)
 
     def rotation(self):
-        """The quaternion the slider currently shows."""
-        return quatlib.from_axis_angle(self.axis, np.radians(self.angle.value))
+        """The quaternion the sliders currently show."""
+        return quatlib.from_axis_angle(self.axis(), np.radians(self.angle.value))
+
+
+def axis_from_angles(azimuth_degrees, elevation_degrees):
+    """Unit vector with the given azimuth (from +x towards +y) and elevation (towards +z)."""
+    azimuth, elevation = np.radians([azimuth_degrees, elevation_degrees])
+    return np.array([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
+                     np.sin(elevation)])
 
 
 def describe_rotation(axis, degrees, vector):
@@ -42,32 +57,60 @@ def format_number(x, decimals=3):
     return f"{round(float(x), decimals) + 0.0:.{decimals}f}"
 
 
-def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=True):
-    """Drag the angle; see q, the rotated vector and (if `render`) the rotated airplane."""
-    angle = widgets.FloatSlider(value=0.0, min=-180.0, max=180.0, step=5.0,
-                                description="angle (deg)", continuous_update=False)
+def _slider(description, value, low, high, step=5.0):
+    return widgets.FloatSlider(value=value, min=low, max=high, step=step,
+                               description=description, continuous_update=False)
+
+
+def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=True,
+                        axis_controls=False):
+    """Drag the angle (and, with `axis_controls`, the axis); see q, q v q^-1 and the airplane."""
+    axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    angle = _slider("angle (deg)", 0.0, -180.0, 180.0)
     readout = widgets.HTML()
     view = widgets.Image(format="png")
-    explorer = AxisAngleExplorer(widgets.VBox([angle, readout, view]), angle, readout, view,
-                                 np.asarray(axis, dtype=float))
+    controls = [angle]
+    explorer = AxisAngleExplorer(None, angle, readout, view, fixed_axis=axis)
+    if axis_controls:
+        explorer.azimuth = _slider("azimuth (deg)", float(np.degrees(np.arctan2(axis[1], axis[0]))),
+                                   -180.0, 180.0)
+        explorer.elevation = _slider("elevation (deg)", float(np.degrees(np.arcsin(axis[2]))),
+                                     -90.0, 90.0)
+        controls = [explorer.azimuth, explorer.elevation, angle]
+    explorer.ui = widgets.VBox(controls + [readout, view])
 
     if render:
         from . import scenes
 
         plotter = scenes.new_plotter(window_size=(480, 320))
-        actor = scenes.add_airplane(plotter)
-        scenes.add_rotation_axis(plotter, axis)
+        airplane = scenes.add_airplane(plotter)
+        axis_actors = scenes.add_rotation_axis(plotter, [0.0, 0.0, 1.0])
         scenes.finish_view(plotter)
 
     def update(_change=None):
-        readout.value = describe_rotation(axis, angle.value, vector)
+        readout.value = describe_rotation(explorer.axis(), angle.value, vector)
         if render:
-            actor.user_matrix = scenes.homogeneous(explorer.rotation())
+            airplane.user_matrix = scenes.homogeneous(explorer.rotation())
+            z_to_axis = quatlib.from_euler("ZY", np.radians(
+                [explorer.azimuth.value, 90.0 - explorer.elevation.value])) \
+                if axis_controls else _turn_z_to(axis)
+            for actor in axis_actors:
+                actor.user_matrix = scenes.homogeneous(z_to_axis)
             view.value = scenes.png_bytes(plotter)
 
-    angle.observe(update, names="value")
+    for control in controls:
+        control.observe(update, names="value")
     update()
     return explorer
+
+
+def _turn_z_to(axis):
+    """A rotation taking +z to the unit vector `axis` (about their common perpendicular)."""
+    z = np.array([0.0, 0.0, 1.0])
+    perpendicular = np.cross(z, axis)
+    if np.linalg.norm(perpendicular) < 1e-12:
+        return quatlib.identity() if axis[2] > 0 else quatlib.from_axis_angle([1, 0, 0], np.pi)
+    return quatlib.from_axis_angle(perpendicular, np.arccos(np.clip(axis[2], -1, 1)))
 
 
 @dataclass
