@@ -63,3 +63,53 @@ def test_axis_angle_explorer_renders_a_new_image_per_angle():
     first = explorer.view.value
     explorer.angle.value = 120
     assert first[:8] == b"\x89PNG\r\n\x1a\n" and explorer.view.value != first
+
+
+def test_axis_from_angles():
+    assert_allclose(widgets.axis_from_angles(0, 0), [1, 0, 0], atol=1e-15)
+    assert_allclose(widgets.axis_from_angles(90, 0), [0, 1, 0], atol=1e-15)
+    assert_allclose(widgets.axis_from_angles(123, 90), [0, 0, 1], atol=1e-15)
+
+
+def test_axis_controls_change_the_rotation_axis():
+    explorer = widgets.axis_angle_explorer(axis=[1, 1, 1], render=False, axis_controls=True)
+    assert_allclose(explorer.axis(), np.ones(3) / np.sqrt(3))
+    explorer.angle.value = 90
+    explorer.azimuth.value, explorer.elevation.value = 0, 0
+    assert_allclose(explorer.rotation(), quatlib.from_axis_angle([1, 0, 0], np.pi / 2),
+                    atol=1e-15)
+    assert "q = 0.7071 + 0.7071i + 0j + 0k" in explorer.readout.value
+
+
+def test_turn_z_to_axis():
+    for axis in ([0, 0, 1], [0, 0, -1], [1, 0, 0], [0.6, 0, 0.8], [-1, -2, 2]):
+        axis = np.asarray(axis, float) / np.linalg.norm(axis)
+        assert_allclose(quatlib.rotate(widgets._turn_z_to(axis), [0, 0, 1]), axis, atol=1e-12)
+
+
+def test_slider_axes_are_world_axes_of_each_angle():
+    yaw_axis, pitch_axis, roll_axis = widgets.slider_axes(np.radians([30, 20, 10]))
+    assert_allclose(yaw_axis, [0, 0, 1], atol=1e-8)
+    # pitch turns about the body y axis after the yaw only; roll about the body nose
+    assert_allclose(pitch_axis, quatlib.rotate(quatlib.from_euler("Z", np.radians(30)), [0, 1, 0]),
+                    atol=1e-8)
+    nose = quatlib.rotate(quatlib.from_euler("ZYX", np.radians([30, 20, 10])), [1, 0, 0])
+    assert_allclose(roll_axis, nose, atol=1e-8)
+
+
+@pytest.mark.parametrize("pitch, expected", [(0, 90.0), (30, 60.0), (90, 0.0), (-90, 0.0)])
+def test_yaw_roll_axis_angle(pitch, expected):
+    assert widgets.yaw_roll_axis_angle(np.radians([10, pitch, -20])) == pytest.approx(
+        expected, abs=1e-6)
+
+
+def test_euler_explorer_reports_gimbal_lock():
+    explorer = widgets.euler_explorer(render=False)
+    assert "gimbal lock" not in explorer.readout.value
+    explorer.pitch.value = 90
+    assert "gimbal lock" in explorer.readout.value
+    locked = explorer.rotation()
+    explorer.yaw.value, explorer.roll.value = 25, 25
+    assert quatlib.angle_between(locked, explorer.rotation()) < 1e-12
+    explorer.pitch.value = 60
+    assert "gimbal lock" not in explorer.readout.value
