@@ -197,3 +197,80 @@ def euler_explorer(render=True):
         control.observe(update, names="value")
     update()
     return explorer
+
+
+@dataclass
+class InterpolationExplorer:
+    """A slider for t that moves a point along the lerp, nlerp and slerp paths from a to b."""
+
+    ui: widgets.VBox
+    t: widgets.FloatSlider
+    readout: widgets.HTML
+    view: widgets.Image
+    a: np.ndarray
+    b: np.ndarray
+
+    def points(self):
+        """The three interpolated quaternions at the current t: lerp, nlerp, slerp."""
+        t = self.t.value
+        return (quatlib.lerp(self.a, self.b, t), quatlib.nlerp(self.a, self.b, t),
+                quatlib.slerp(self.a, self.b, t))
+
+
+def describe_interpolation(a, b, t):
+    """HTML readout: |lerp(t)| and the 3D angle turned from a by nlerp and slerp at t."""
+    chord = quatlib.lerp(a, b, t)
+    total = np.degrees(quatlib.angle_between(a, b))
+    turned = [np.degrees(quatlib.angle_between(a, f(a, b, t))) for f in (quatlib.nlerp,
+                                                                         quatlib.slerp)]
+    return (f"t = {format_number(t, 2)}: &nbsp; |lerp| = {format_number(quatlib.norm(chord))}"
+            f" &nbsp; turned from a: nlerp {format_number(turned[0], 1)} deg, slerp "
+            f"{format_number(turned[1], 1)} deg (t x total = {format_number(t * total, 1)} deg)")
+
+
+def interpolation_explorer(a, b, render=True):
+    """Drag t from 0 to 1 and watch lerp, nlerp and slerp on the hypersphere projection."""
+    a, b = quatlib.normalize(a), quatlib.normalize(b)
+    t = widgets.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.05, description="t",
+                            continuous_update=False)
+    readout = widgets.HTML()
+    view = widgets.Image(format="png")
+    explorer = InterpolationExplorer(widgets.VBox([t, readout, view]), t, readout, view, a, b)
+
+    def update(_change=None):
+        readout.value = describe_interpolation(a, b, t.value)
+        if render:
+            view.value = _interpolation_picture(explorer)
+
+    t.observe(update, names="value")
+    update()
+    return explorer
+
+
+def _interpolation_picture(explorer):
+    """PNG of the three paths in the projection with the current points marked."""
+    import io
+
+    from matplotlib.figure import Figure
+
+    from . import hypersphere
+
+    figure = Figure(figsize=(5.5, 5))
+    ax = figure.add_subplot(projection="3d")
+    hypersphere.draw_reference(ax, limit=1.1)
+    ts = np.linspace(0, 1, 101)
+    a, b = explorer.a, explorer.b
+    styles = [("lerp (chord)", "tab:red", "--", False), ("nlerp", "tab:orange", "-", True),
+              ("slerp", "tab:blue", "-", True)]
+    for (name, color, line, on_sphere), f, point in zip(
+            styles, (quatlib.lerp, quatlib.nlerp, quatlib.slerp), explorer.points()):
+        hypersphere.draw_path(ax, f(a, b, ts), normalize=on_sphere, color=color, ls=line,
+                              lw=1.5, label=name)
+        hypersphere.draw_points(ax, point, normalize=on_sphere, color=color, s=50,
+                                depthshade=False)
+    hypersphere.draw_points(ax, np.array([a, b]), ["a", "b"], color="black", s=20)
+    ax.set_title(f"t = {explorer.t.value:.2f}", fontsize=11)
+    ax.legend(loc="upper left", fontsize=8)
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=80)
+    return buffer.getvalue()

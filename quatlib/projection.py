@@ -14,24 +14,29 @@ great arc traced by slerp is drawn as an arc of a circle.
 import numpy as np
 
 from ._checks import TINY, as_quaternion, as_vector, squared_norm
-from .algebra import normalize
+from .algebra import normalize as _normalize
 
 
-def stereographic(q):
+def stereographic(q, normalize=True):
     """Project unit quaternions (..., 4) to points (..., 3): (x, y, z) / (1 + w).
 
     q is normalised first. The pole q = -1 (w = -1) has no image and raises ValueError.
+    With ``normalize=False`` the 4D point itself is projected along the line from the pole to
+    the hyperplane w = 0 (the same formula, a central projection): points off the sphere, such
+    as lerp's chord through the ball, then keep their place, and straight chords map to
+    straight segments. Points with w <= -1 have no image then.
 
     >>> stereographic([1, 0, 0, 0])                       # the identity goes to the origin
     array([0., 0., 0.])
     >>> stereographic([0, 0, 0, 1])                       # 180 degrees about z: on the unit sphere
     array([0., 0., 1.])
     """
-    q = normalize(q)
+    q = _normalize(q) if normalize else as_quaternion(q)
     denominator = 1.0 + q[..., 0]
     if np.any(denominator <= TINY):
         raise ValueError("q = -1 is the projection pole: it has no image in R^3 "
-                         "(use -q, the same rotation, to draw it at the origin)")
+                         "(use -q, the same rotation, to draw it at the origin)"
+                         if normalize else "points with w <= -1 have no image in R^3")
     return q[..., 1:] / denominator[..., np.newaxis]
 
 

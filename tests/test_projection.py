@@ -57,3 +57,21 @@ def test_great_circle_through_the_pole_becomes_a_line():
 def test_the_pole_is_refused():
     with pytest.raises(ValueError, match="pole"):
         quatlib.stereographic([-1, 0, 0, 0])
+
+
+def test_unnormalised_projection_maps_chords_to_segments(rng):
+    a, b = random_unit_quaternions(rng, 2)
+    b = b if np.dot(a, b) > 0 else -b
+    chord = quatlib.stereographic(quatlib.lerp(a, b, np.linspace(0, 1, 11)), normalize=False)
+    ends = quatlib.stereographic(np.array([a, b]))
+    direction = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
+    offsets = chord - ends[0]
+    perpendicular = offsets - np.outer(offsets @ direction, direction)
+    assert_allclose(perpendicular, 0.0, atol=1e-12)          # every point on one line
+    assert_allclose(chord[[0, -1]], ends, atol=1e-14)
+
+
+def test_unnormalised_projection_of_unit_points_is_the_same(rng):
+    q = random_unit_quaternions(rng, 20)
+    q = np.where(q[:, :1] < 0, -q, q)
+    assert_allclose(quatlib.stereographic(q, normalize=False), quatlib.stereographic(q))

@@ -1,0 +1,51 @@
+"""Matplotlib pictures of unit quaternions through quatlib's stereographic projection.
+
+The projection is from the pole w = -1 onto the hyperplane w = 0: the identity lands at the
+origin, a rotation by theta about the unit axis a lands at a tan(theta/4), and every 180-degree
+rotation lands on the unit sphere, which each figure draws as a faint reference.
+"""
+
+import numpy as np
+import matplotlib.pyplot as plt
+
+import quatlib
+
+POLE_NOTE = "stereographic projection of S^3 from the pole w = -1 (identity at the origin)"
+
+
+def new_axes(figsize=(7, 6.5), title=None, limit=1.15):
+    """A 3D axes with the reference sphere of half turns, labels and equal scales."""
+    fig = plt.figure(figsize=figsize)
+    ax = fig.add_subplot(projection="3d")
+    draw_reference(ax, limit)
+    ax.set_title(title or POLE_NOTE, fontsize=11)
+    return fig, ax
+
+
+def draw_reference(ax, limit=1.15):
+    """The unit sphere (where 180-degree rotations project), the origin (identity), labels."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v),
+                      color="lightgray", lw=0.4, alpha=0.6)
+    ax.scatter([0], [0], [0], color="black", s=25, marker="+")
+    ax.text(0.04, 0.04, -0.12, "identity", fontsize=8, color="black")
+    ax.set(xlabel="x / (1 + w)", ylabel="y / (1 + w)", zlabel="z / (1 + w)",
+           xlim=(-limit, limit), ylim=(-limit, limit), zlim=(-limit, limit),
+           xticks=[-1, 0, 1], yticks=[-1, 0, 1], zticks=[-1, 0, 1])
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=22, azim=-58)
+
+
+def draw_path(ax, qs, normalize=True, **style):
+    """Draw quaternions (n, 4) as a projected curve; `normalize=False` keeps chords straight."""
+    points = quatlib.stereographic(qs, normalize=normalize)
+    return ax.plot(*points.T, **style)[0]
+
+
+def draw_points(ax, qs, labels=None, normalize=True, offset=0.06, **style):
+    """Mark quaternions (n, 4) as projected points, with optional text labels."""
+    points = np.atleast_2d(quatlib.stereographic(qs, normalize=normalize))
+    handle = ax.scatter(*points.T, **style)
+    for point, label in zip(points, labels or []):
+        ax.text(*(point + offset), label, fontsize=10)
+    return handle
