@@ -26,7 +26,7 @@ def draw_reference(ax, limit=1.15):
     """The unit sphere (where 180-degree rotations project), the origin (identity), labels."""
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
     ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v),
-                      color="lightgray", lw=0.4, alpha=0.6)
+                      color="lightgray", lw=0.4, alpha=0.6, axlim_clip=True)
     ax.scatter([0], [0], [0], color="black", s=25, marker="+")
     ax.text(0.04, 0.04, -0.12, "identity", fontsize=8, color="black")
     ax.set(xlabel="x / (1 + w)", ylabel="y / (1 + w)", zlabel="z / (1 + w)",
@@ -49,3 +49,14 @@ def draw_points(ax, qs, labels=None, normalize=True, offset=0.06, **style):
     for point, label in zip(points, labels or []):
         ax.text(*(point + offset), label, fontsize=10)
     return handle
+
+
+def zoom(ax, qs, margin=0.15):
+    """Fit equal axis limits around the projected quaternions (n, 4), plus `margin`."""
+    points = quatlib.stereographic(qs)
+    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+    half = 0.5 * np.ptp(points, axis=0).max() + margin
+    ticks = np.round(np.linspace(-1, 1, 9), 2)
+    for axis, c in zip("xyz", centre):
+        getattr(ax, f"set_{axis}lim")(c - half, c + half)
+        getattr(ax, f"set_{axis}ticks")(ticks[(ticks >= c - half) & (ticks <= c + half)])
