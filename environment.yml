@@ -13,6 +13,7 @@ dependencies:
   - jupyterlab>=4.0
   - ipykernel>=6.20
   - nbclient>=0.7
+  - imageio>=2.31
   - imageio-ffmpeg>=0.4.9
   - pytest>=7.4
   - nbval>=0.11

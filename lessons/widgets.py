@@ -274,3 +274,63 @@ def _interpolation_picture(explorer):
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=80)
     return buffer.getvalue()
+
+
+@dataclass
+class FlightScrubber:
+    """A time slider that re-renders the side-by-side flight at that moment."""
+
+    ui: widgets.VBox
+    time: widgets.FloatSlider
+    readout: widgets.HTML
+    view: widgets.Image
+    keys: np.ndarray
+
+    def orientations(self):
+        """{method: orientation} at the current time."""
+        from .flight import METHODS
+
+        return {m: quatlib.interpolate(self.keys, self.time.value, m) for m in METHODS}
+
+
+def describe_flight(keys, s_value):
+    """HTML readout: the angular speed of each method at time `s_value` (deg per unit time)."""
+    from .flight import METHODS
+
+    h = 1e-4
+    last = len(keys) - 1
+    times = np.clip([s_value - h, s_value, s_value + h], 0.0, float(last))
+    times = np.unique(times)
+    parts = []
+    for method in METHODS:
+        path = quatlib.interpolate(keys, times, method)
+        speed = np.linalg.norm(quatlib.angular_velocity(path, times), axis=-1).mean()
+        parts.append(f"{method} {format_number(np.degrees(speed), 1)}")
+    return f"time {format_number(s_value, 2)}: angular speed (deg/s) " + ", ".join(parts)
+
+
+def flight_scrubber(keys, render=True):
+    """Scrub the flight of lesson 08: drag the time and see all three methods at that moment."""
+    keys = quatlib.align_signs(quatlib.normalize(keys))
+    time = widgets.FloatSlider(value=0.5, min=0.0, max=float(len(keys) - 1), step=0.05,
+                               description="time (s)", continuous_update=False)
+    readout = widgets.HTML()
+    view = widgets.Image(format="png")
+    scrubber = FlightScrubber(widgets.VBox([time, readout, view]), time, readout, view, keys)
+
+    if render:
+        from . import flight, scenes
+
+        trail_times = np.linspace(0, len(keys) - 1, 200)
+        plotter, actors = flight.new_flight_scene(keys, flight.flight_paths(keys, trail_times))
+
+    def update(_change=None):
+        readout.value = describe_flight(keys, time.value)
+        if render:
+            flight.show(plotter, actors, list(scrubber.orientations().values()))
+            view.value = scenes.png_bytes(plotter)
+
+    time.observe(update, names="value")
+    update()
+    return scrubber
+
