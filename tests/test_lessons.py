@@ -5,7 +5,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import quatlib
-from lessons import scenes, widgets
+from lessons import flight, scenes, widgets
 
 
 def test_airplane_body_frame():
@@ -113,3 +113,54 @@ def test_euler_explorer_reports_gimbal_lock():
     assert quatlib.angle_between(locked, explorer.rotation()) < 1e-12
     explorer.pitch.value = 60
     assert "gimbal lock" not in explorer.readout.value
+
+
+def test_interpolation_explorer_moves_along_the_paths():
+    a = quatlib.from_axis_angle([1, 0, 0.2], np.radians(150))
+    b = quatlib.from_axis_angle([0, 1, 0.2], np.radians(150))
+    explorer = widgets.interpolation_explorer(a, b, render=False)
+    for t in (0.0, 0.3, 1.0):
+        explorer.t.value = t
+        lerp, nlerp, slerp = explorer.points()
+        assert_allclose(lerp, quatlib.lerp(a, b, t))
+        assert_allclose(slerp, quatlib.slerp(a, b, t))
+        assert quatlib.norm(nlerp) == pytest.approx(1.0)
+    explorer.t.value = 0.5
+    assert "|lerp| = " + widgets.format_number(np.cos(np.arccos(quatlib.dot(a, b)) / 2)) \
+        in explorer.readout.value
+
+
+def test_interpolation_explorer_draws_a_picture():
+    explorer = widgets.interpolation_explorer(quatlib.identity(),
+                                              quatlib.from_axis_angle([0, 0, 1], 2.0))
+    assert explorer.view.value[:4] == b"\x89PNG"
+
+
+def test_flight_paths_pass_through_keys():
+    keys = quatlib.align_signs(quatlib.from_euler("ZYX", np.radians(
+        [[0, 0, 0], [40, -25, 30], [80, 10, -25]])))
+    paths = flight.flight_paths(keys, np.linspace(0, 2, 9))
+    assert set(paths) == set(flight.METHODS)
+    for path in paths.values():
+        assert_allclose(path[[0, 4, 8]], keys, atol=1e-12)
+
+
+def test_flight_movie_and_frame(tmp_path):
+    keys = quatlib.align_signs(quatlib.from_euler("ZYX", np.radians([[0, 0, 0], [60, 20, 0]])))
+    size = flight.write_movie(keys, np.linspace(0, 1, 8), tmp_path / "f.mp4", fps=8)
+    assert size > 1000 and (tmp_path / "f.mp4").read_bytes()[4:8] == b"ftyp"
+    image = flight.frame(keys, 0.5)
+    assert image.size == (3 * flight.PANEL[0], flight.PANEL[1])
+
+
+def test_flight_scrubber_reports_each_method():
+    keys = quatlib.from_euler("ZYX", np.radians([[0, 0, 0], [40, -25, 30], [80, 10, -25]]))
+    scrubber = widgets.flight_scrubber(keys, render=False)
+    scrubber.time.value = 0.5
+    for method in flight.METHODS:
+        assert method in scrubber.readout.value
+    now = scrubber.orientations()
+    assert_allclose(now["slerp"], quatlib.interpolate(keys, 0.5, "slerp"))
+    # slerp turns at a constant rate inside a segment: the readout shows it
+    rate = np.degrees(quatlib.angle_between(keys[0], keys[1]))
+    assert f"slerp {rate:.1f}" in scrubber.readout.value
