@@ -37,6 +37,15 @@ def squared_norm(q):
     return np.einsum("...i,...i->...", q, q)
 
 
+def vector_length(v):
+    """|v| over the last axis of length 3, without the underflow of squaring tiny components.
+
+    (3.5e-162)**2 is a subnormal number with only a few significant bits; np.hypot scales
+    internally, so the length stays accurate where its ratio with something else matters.
+    """
+    return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+
+
 def require_nonzero(norms, name, what):
     """Raise ValueError if any norm is (numerically) zero; `what` says why it matters."""
     bad = ~(norms > TINY)

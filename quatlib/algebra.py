@@ -7,7 +7,7 @@ scalar first, with Hamilton's rules i^2 = j^2 = k^2 = ijk = -1 (so ij = k).
 import numpy as np
 
 from ._blocks import in_blocks
-from ._checks import as_parameter, as_quaternion, require_nonzero, squared_norm
+from ._checks import as_parameter, as_quaternion, require_nonzero, squared_norm, vector_length
 
 _CONJUGATE_SIGNS = np.array([1.0, -1.0, -1.0, -1.0])
 
@@ -143,16 +143,16 @@ def log(q):
 def _log(q):
     s, v = q[..., 0], q[..., 1:]
     n2 = squared_norm(q)
-    vector_length = np.sqrt(squared_norm(v))
-    half_angle = np.arctan2(vector_length, s)
+    length = vector_length(v)
+    half_angle = np.arctan2(length, s)
     # atan2(|v|, s) / |v|, with its limit 1/s as v -> 0 (s > 0).
-    has_axis = vector_length > 0
-    ratio = np.where(has_axis, half_angle / np.where(has_axis, vector_length, 1.0),
+    has_axis = length > 0
+    ratio = np.where(has_axis, half_angle / np.where(has_axis, length, 1.0),
                      1.0 / np.where(s > 0, s, 1.0))
     out = np.empty(q.shape)
     out[..., 0] = 0.5 * np.log(n2)
     out[..., 1:] = ratio[..., np.newaxis] * v
-    negative_real = (vector_length == 0) & (s < 0)
+    negative_real = (length == 0) & (s < 0)
     if np.any(negative_real):
         out[..., 1] = np.where(negative_real, np.pi, out[..., 1])
     return out

@@ -12,7 +12,7 @@ q and -q are the same rotation (the double cover); `canonical` picks the one wit
 import numpy as np
 
 from ._blocks import in_blocks
-from ._checks import as_quaternion, as_vector, require_nonzero, squared_norm
+from ._checks import as_quaternion, as_vector, require_nonzero, squared_norm, vector_length
 from .algebra import multiply, conjugate, normalize
 
 
@@ -61,7 +61,7 @@ def to_axis_angle(q):
     """
     q = canonical(normalize(q))
     vector = q[..., 1:]
-    sin_half = np.sqrt(squared_norm(vector))
+    sin_half = vector_length(vector)
     angle = 2.0 * np.arctan2(sin_half, q[..., 0])
     has_axis = sin_half > 0
     axis = np.where(has_axis[..., np.newaxis],

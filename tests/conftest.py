@@ -1,13 +1,19 @@
 """Shared fixtures and hypothesis strategies for the quatlib tests."""
 
+import os
+
 import numpy as np
 import pytest
 from hypothesis import settings, strategies as st
 
 import quatlib
 
+# Locally every run explores new examples; in CI (CI=true) the examples are fixed so that a
+# submission's result does not depend on luck. HYPOTHESIS_PROFILE=thorough explores far more.
 settings.register_profile("quatlib", max_examples=200, deadline=None)
-settings.load_profile("quatlib")
+settings.register_profile("ci", max_examples=200, deadline=None, derandomize=True)
+settings.register_profile("thorough", max_examples=5000, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "quatlib"))
 
 SEED = 20261213
 

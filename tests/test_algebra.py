@@ -144,3 +144,10 @@ def test_power_matches_repeated_multiplication(rng):
     q = random_unit_quaternions(rng, 10)
     cube = quatlib.multiply(q, quatlib.multiply(q, q))
     assert_allclose(quatlib.power(q, 3), cube, atol=1e-12)
+
+
+def test_log_of_a_half_turn_with_a_tiny_vector_part():
+    # |v| = 3.5e-162: squaring it underflows to a subnormal with few significant bits.
+    q = np.array([-1.0, 0.0, 0.0, 3.534293e-162])
+    assert_allclose(quatlib.exp(quatlib.log(q)), q, atol=1e-15)
+    assert_allclose(quatlib.log(q), [0, 0, 0, np.pi])

@@ -187,3 +187,9 @@ def test_canonical_is_unique_for_w_zero(q):
 @given(unit_quaternions())
 def test_canonical_of_q_and_minus_q_agree(q):
     assert np.array_equal(quatlib.canonical(q), quatlib.canonical(-q))
+
+
+def test_to_axis_angle_with_a_tiny_vector_part_gives_a_unit_axis():
+    axis, angle = quatlib.to_axis_angle([-1.0, 0.0, 3e-162, 4e-162])
+    assert_allclose(axis, [0, -0.6, -0.8])
+    assert_allclose(angle, 0.0, atol=1e-15)
