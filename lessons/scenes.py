@@ -133,8 +133,26 @@ def snapshot(plotter, path=None):
     return Image.fromarray(render(plotter, path))
 
 
-def png_bytes(plotter):
-    """The current view as PNG bytes (for an ipywidgets.Image)."""
+def png_bytes(image):
+    """A PIL image as PNG bytes (for an ipywidgets.Image)."""
     buffer = io.BytesIO()
-    snapshot(plotter).save(buffer, format="PNG")
+    image.save(buffer, format="PNG")
     return buffer.getvalue()
+
+
+def airplane_png(q, axis=None, window_size=(480, 320)):
+    """PNG bytes of the airplane rotated by q (with a rotation axis if given).
+
+    Each call builds, renders and closes its own plotter. Widgets call this on every change: a
+    plotter kept open and re-rendered from widget callbacks returned garbage pixels from its
+    second callback on, in JupyterLab on EGL (measured here; the same code driven from a cell
+    was fine). A fresh plotter costs about 0.2 s per image on 2 cores.
+    """
+    plotter = new_plotter(window_size=window_size)
+    add_airplane(plotter, q)
+    if axis is not None:
+        add_rotation_axis(plotter, axis)
+    finish_view(plotter)
+    image = snapshot(plotter)
+    plotter.close()
+    return png_bytes(image)

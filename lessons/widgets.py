@@ -79,38 +79,17 @@ def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=Tru
         controls = [explorer.azimuth, explorer.elevation, angle]
     explorer.ui = widgets.VBox(controls + [readout, view])
 
-    if render:
-        from . import scenes
-
-        plotter = scenes.new_plotter(window_size=(480, 320))
-        airplane = scenes.add_airplane(plotter)
-        axis_actors = scenes.add_rotation_axis(plotter, [0.0, 0.0, 1.0])
-        scenes.finish_view(plotter)
-
     def update(_change=None):
         readout.value = describe_rotation(explorer.axis(), angle.value, vector)
         if render:
-            airplane.user_matrix = scenes.homogeneous(explorer.rotation())
-            z_to_axis = quatlib.from_euler("ZY", np.radians(
-                [explorer.azimuth.value, 90.0 - explorer.elevation.value])) \
-                if axis_controls else _turn_z_to(axis)
-            for actor in axis_actors:
-                actor.user_matrix = scenes.homogeneous(z_to_axis)
-            view.value = scenes.png_bytes(plotter)
+            from . import scenes
+
+            view.value = scenes.airplane_png(explorer.rotation(), axis=explorer.axis())
 
     for control in controls:
         control.observe(update, names="value")
     update()
     return explorer
-
-
-def _turn_z_to(axis):
-    """A rotation taking +z to the unit vector `axis` (about their common perpendicular)."""
-    z = np.array([0.0, 0.0, 1.0])
-    perpendicular = np.cross(z, axis)
-    if np.linalg.norm(perpendicular) < 1e-12:
-        return quatlib.identity() if axis[2] > 0 else quatlib.from_axis_angle([1, 0, 0], np.pi)
-    return quatlib.from_axis_angle(perpendicular, np.arccos(np.clip(axis[2], -1, 1)))
 
 
 @dataclass
@@ -180,18 +159,12 @@ def euler_explorer(render=True):
     view = widgets.Image(format="png")
     explorer = EulerExplorer(widgets.VBox([yaw, pitch, roll, readout, view]),
                              yaw, pitch, roll, readout, view)
-    if render:
-        from . import scenes
-
-        plotter = scenes.new_plotter(window_size=(480, 320))
-        actor = scenes.add_airplane(plotter)
-        scenes.finish_view(plotter)
-
     def update(_change=None):
         readout.value = describe_euler([yaw.value, pitch.value, roll.value])
         if render:
-            actor.user_matrix = scenes.homogeneous(explorer.rotation())
-            view.value = scenes.png_bytes(plotter)
+            from . import scenes
+
+            view.value = scenes.airplane_png(explorer.rotation())
 
     for control in (yaw, pitch, roll):
         control.observe(update, names="value")
@@ -318,17 +291,12 @@ def flight_scrubber(keys, render=True):
     view = widgets.Image(format="png")
     scrubber = FlightScrubber(widgets.VBox([time, readout, view]), time, readout, view, keys)
 
-    if render:
-        from . import flight, scenes
-
-        trail_times = np.linspace(0, len(keys) - 1, 200)
-        plotter, actors = flight.new_flight_scene(keys, flight.flight_paths(keys, trail_times))
-
     def update(_change=None):
         readout.value = describe_flight(keys, time.value)
         if render:
-            flight.show(plotter, actors, list(scrubber.orientations().values()))
-            view.value = scenes.png_bytes(plotter)
+            from . import flight, scenes
+
+            view.value = scenes.png_bytes(flight.frame(keys, time.value))
 
     time.observe(update, names="value")
     update()

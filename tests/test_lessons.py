@@ -81,10 +81,10 @@ def test_axis_controls_change_the_rotation_axis():
     assert "q = 0.7071 + 0.7071i + 0j + 0k" in explorer.readout.value
 
 
-def test_turn_z_to_axis():
-    for axis in ([0, 0, 1], [0, 0, -1], [1, 0, 0], [0.6, 0, 0.8], [-1, -2, 2]):
-        axis = np.asarray(axis, float) / np.linalg.norm(axis)
-        assert_allclose(quatlib.rotate(widgets._turn_z_to(axis), [0, 0, 1]), axis, atol=1e-12)
+def test_airplane_png_is_a_fresh_render():
+    first = scenes.airplane_png(quatlib.identity())
+    turned = scenes.airplane_png(quatlib.from_axis_angle([0, 0, 1], 1.0), axis=[0, 0, 1])
+    assert first[:8] == b"\x89PNG\r\n\x1a\n" and first != turned
 
 
 def test_slider_axes_are_world_axes_of_each_angle():
