@@ -40,10 +40,15 @@ def squared_norm(q):
 def vector_length(v):
     """|v| over the last axis of length 3, without the underflow of squaring tiny components.
 
-    (3.5e-162)**2 is a subnormal number with only a few significant bits; np.hypot scales
-    internally, so the length stays accurate where its ratio with something else matters.
+    (3.5e-162)**2 is a subnormal number with only a few significant bits, so where the sum of
+    squares is that small the length is recomputed with np.hypot, which scales internally.
     """
-    return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+    length = np.sqrt(squared_norm(v))
+    underflowed = length < 1e-150
+    if np.any(underflowed):
+        careful = np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+        length = np.where(underflowed, careful, length)
+    return length
 
 
 def require_nonzero(norms, name, what):
