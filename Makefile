@@ -4,8 +4,9 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 BENCH_STAMP := $(VENV)/.bench-installed
+E2E_STAMP := $(VENV)/.e2e-installed
 
-.PHONY: test lab notebooks bench clean
+.PHONY: test lab notebooks bench e2e clean
 
 # (Re)build the environment when it is missing or older than pyproject.toml.
 $(STAMP): pyproject.toml
@@ -18,6 +19,10 @@ $(BENCH_STAMP): $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $(BENCH_STAMP)
 
+$(E2E_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,e2e]'
+	touch $(E2E_STAMP)
+
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
@@ -27,6 +32,11 @@ lab: $(STAMP)
 
 notebooks: $(STAMP)
 	$(BIN)/python scripts/execute_notebooks.py notebooks/*.ipynb
+
+# The widgets and the movie in a real JupyterLab, in headless Chromium (needs /usr/bin/chromium:
+# `apt-get install chromium` on Debian/Ubuntu).
+e2e: $(E2E_STAMP)
+	$(BIN)/python -m pytest e2e -o addopts="-p no:cacheprovider" -v
 
 bench: $(BENCH_STAMP)
 	$(BIN)/python benchmarks/bench.py
