@@ -62,6 +62,13 @@ def _slider(description, value, low, high, step=5.0):
                                description=description, continuous_update=False)
 
 
+def _follow(controls, update):
+    """Call `update` now, and again whenever one of `controls` changes its value."""
+    for control in controls:
+        control.observe(update, names="value")
+    update()
+
+
 def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=True,
                         axis_controls=False):
     """Drag the angle (and, with `axis_controls`, the axis); see q, q v q^-1 and the airplane."""
@@ -86,9 +93,7 @@ def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=Tru
 
             view.value = scenes.airplane_png(explorer.rotation(), axis=explorer.axis())
 
-    for control in controls:
-        control.observe(update, names="value")
-    update()
+    _follow(controls, update)
     return explorer
 
 
@@ -150,11 +155,9 @@ def describe_euler(yaw_pitch_roll_degrees):
 
 def euler_explorer(render=True):
     """Drag yaw, pitch, roll (degrees); at pitch = +-90 yaw and roll do the same thing."""
-    def slider(name, limit):
-        return widgets.FloatSlider(value=0.0, min=-limit, max=limit, step=5.0,
-                                   description=f"{name} (deg)", continuous_update=False)
-
-    yaw, pitch, roll = slider("yaw", 180.0), slider("pitch", 90.0), slider("roll", 180.0)
+    yaw = _slider("yaw (deg)", 0.0, -180.0, 180.0)
+    pitch = _slider("pitch (deg)", 0.0, -90.0, 90.0)
+    roll = _slider("roll (deg)", 0.0, -180.0, 180.0)
     readout = widgets.HTML()
     view = widgets.Image(format="png")
     explorer = EulerExplorer(widgets.VBox([yaw, pitch, roll, readout, view]),
@@ -166,9 +169,7 @@ def euler_explorer(render=True):
 
             view.value = scenes.airplane_png(explorer.rotation())
 
-    for control in (yaw, pitch, roll):
-        control.observe(update, names="value")
-    update()
+    _follow([yaw, pitch, roll], update)
     return explorer
 
 
@@ -215,8 +216,7 @@ def interpolation_explorer(a, b, render=True):
         if render:
             view.value = _interpolation_picture(explorer)
 
-    t.observe(update, names="value")
-    update()
+    _follow([t], update)
     return explorer
 
 
@@ -298,7 +298,6 @@ def flight_scrubber(keys, render=True):
 
             view.value = scenes.png_bytes(flight.frame(keys, time.value))
 
-    time.observe(update, names="value")
-    update()
+    _follow([time], update)
     return scrubber
 
