@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from hypothesis import settings, strategies as st
 
-import quatlib
 
 # Locally every run explores new examples; in CI (CI=true) the examples are fixed so that a
 # submission's result does not depend on luck. HYPOTHESIS_PROFILE=thorough explores far more.
