@@ -114,6 +114,17 @@ def widget_images(page):
     return [np.asarray(Image.open(io.BytesIO(base64.b64decode(e))).convert("RGB")) for e in encoded]
 
 
+def next_picture(page, previous, must_change=True, timeout=20.0):
+    """The last widget image once it differs from `previous` (or after 2 s if not required)."""
+    deadline = time.time() + (timeout if must_change else 2.0)
+    while time.time() < deadline:
+        time.sleep(0.25)
+        current = widget_images(page)[-1]
+        if not np.array_equal(current, previous):
+            return current
+    return current
+
+
 def looks_like_a_render(image):
     """A lesson picture is mostly white background with a drawing: not blank, not noise."""
     white = (image > 240).all(axis=-1).mean()
@@ -127,12 +138,10 @@ def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     handle.scroll_into_view_if_needed()
     handle.focus()
     page.keyboard.press("Home")                    # start from the slider's minimum
-    time.sleep(2)
-    pictures = [widget_images(page)[-1]]
+    pictures = [next_picture(page, widget_images(page)[-1], must_change=False)]
     for _ in range(4):
         page.keyboard.press("ArrowRight")
-        time.sleep(1.5)
-        pictures.append(widget_images(page)[-1])
+        pictures.append(next_picture(page, pictures[-1]))
     page.close()
     assert all(looks_like_a_render(p) for p in pictures), [
         round(float((p > 240).all(-1).mean()), 3) for p in pictures]
@@ -143,9 +152,12 @@ def test_last_slider_updates_a_real_picture(browser, lab, notebook):
 def test_the_movie_plays_after_running(browser, lab):
     page = open_and_run_all(browser, lab, "08_animating_orientations.ipynb")
     page.locator("video").first.scroll_into_view_if_needed()
-    time.sleep(3)
-    state = page.evaluate("""() => { const v = document.querySelector('video');
-        return {duration: v.duration, width: v.videoWidth, ready: v.readyState}; }""")
+    for _ in range(60):
+        state = page.evaluate("""() => { const v = document.querySelector('video');
+            return {duration: v.duration, width: v.videoWidth, ready: v.readyState}; }""")
+        if state["ready"] >= 2:
+            break
+        time.sleep(0.5)
     page.close()
     assert state["ready"] >= 2 and state["width"] == 960
     assert abs(state["duration"] - 4.04) < 0.1
