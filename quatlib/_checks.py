@@ -52,9 +52,15 @@ def vector_length(v):
 
 
 def require_nonzero(norms, name, what):
-    """Raise ValueError if any norm is (numerically) zero; `what` says why it matters."""
-    bad = ~(norms > TINY)
+    """Raise ValueError if any norm is (numerically) zero, or NaN or infinite.
+
+    `what` says why a zero norm matters; the message gives the index of the first offender.
+    """
+    bad = ~(norms > TINY) | ~np.isfinite(norms)
     if np.any(bad):
         where = np.argwhere(np.atleast_1d(bad))[0]
         at = f" (first at index {tuple(int(i) for i in where)})" if np.ndim(norms) else ""
+        first = np.atleast_1d(norms)[tuple(where)]
+        if not np.isfinite(first):
+            raise ValueError(f"{name} contains NaN or infinity{at}")
         raise ValueError(f"{name} has zero norm{at}: {what}")

@@ -142,3 +142,11 @@ def test_squad_controls_need_two_keys():
 def test_unknown_euler_sequence():
     with pytest.raises(ValueError, match="Euler sequence 'xyw'"):
         quatlib.from_euler("xyw", [0, 0, 0])
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+@pytest.mark.parametrize("call", [quatlib.normalize, quatlib.to_matrix, quatlib.log,
+                                  lambda q: quatlib.rotate(q, V), lambda q: quatlib.slerp(Q, q, 0.5)])
+def test_nan_or_infinite_quaternion_is_named(call, bad):
+    with pytest.raises(ValueError, match=r"contains NaN or infinity \(first at index \(1,\)\)"):
+        call(np.array([Q, [1.0, bad, 0.0, 0.0]]))
