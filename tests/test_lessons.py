@@ -164,3 +164,15 @@ def test_flight_scrubber_reports_each_method():
     # slerp turns at a constant rate inside a segment: the readout shows it
     rate = np.degrees(quatlib.angle_between(keys[0], keys[1]))
     assert f"slerp {rate:.1f}" in scrubber.readout.value
+
+
+def test_fixed_point_arrays_prints_no_negative_zero():
+    from lessons.printing import fixed_point_arrays
+
+    saved = np.get_printoptions()
+    try:
+        fixed_point_arrays()
+        assert str(np.array([-2e-17, 0.70710678, -1.0])) == "[0.0000 0.7071 -1.0000]"
+        assert str(np.array([1 - 1e-17j, 0.5 + 0.25j])) == "[1.0000+0.0000j 0.5000+0.2500j]"
+    finally:
+        np.set_printoptions(**saved)
