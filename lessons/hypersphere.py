@@ -60,3 +60,12 @@ def zoom(ax, qs, margin=0.15):
     for axis, c in zip("xyz", centre):
         getattr(ax, f"set_{axis}lim")(c - half, c + half)
         getattr(ax, f"set_{axis}ticks")(ticks[(ticks >= c - half) & (ticks <= c + half)])
+
+
+def face_on(ax, qs):
+    """Turn the view to look straight at the plane that best fits the projected quaternions."""
+    points = quatlib.stereographic(qs)
+    normal = np.linalg.svd(points - points.mean(axis=0))[2][-1]
+    normal = normal if normal[2] >= 0 else -normal          # look from above the plane
+    ax.view_init(elev=float(np.degrees(np.arcsin(np.clip(normal[2], -1, 1)))),
+                 azim=float(np.degrees(np.arctan2(normal[1], normal[0]))))

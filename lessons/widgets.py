@@ -241,7 +241,10 @@ def _interpolation_picture(explorer):
                               lw=1.5, label=name)
         hypersphere.draw_points(ax, point, normalize=on_sphere, color=color, s=50,
                                 depthshade=False)
-    hypersphere.draw_points(ax, np.array([a, b]), ["a", "b"], color="black", s=20)
+    hypersphere.draw_points(ax, np.array([a, b]), ["a", "b"], color="black", s=20, offset=0.03)
+    arc = quatlib.slerp(a, b, ts)
+    hypersphere.zoom(ax, arc, margin=0.1)
+    hypersphere.face_on(ax, arc)
     ax.set_title(f"t = {explorer.t.value:.2f}", fontsize=11)
     ax.legend(loc="upper left", fontsize=8)
     buffer = io.BytesIO()
