@@ -141,7 +141,7 @@ def png_bytes(image):
 
 
 def airplane_png(q, axis=None, window_size=(480, 320)):
-    """PNG bytes of the airplane rotated by q (with a rotation axis if given).
+    """PNG bytes of the airplane rotated by q, with its body axes (and a rotation axis if given).
 
     Each call builds, renders and closes its own plotter. Widgets call this on every change: a
     plotter kept open and re-rendered from widget callbacks returned garbage pixels from its
@@ -150,6 +150,7 @@ def airplane_png(q, axis=None, window_size=(480, 320)):
     """
     plotter = new_plotter(window_size=window_size)
     add_airplane(plotter, q)
+    add_body_axes(plotter, q)
     if axis is not None:
         add_rotation_axis(plotter, axis)
     finish_view(plotter)
