@@ -10,6 +10,7 @@ kept between widget callbacks renders garbage in JupyterLab from the second call
 
 import base64
 import io
+import json
 import os
 import secrets
 import shutil
@@ -47,7 +48,12 @@ def lab(tmp_path_factory):
     for notebook in (ROOT / "notebooks").glob("*.ipynb"):
         shutil.copy(notebook, folder)
     port, token = free_port(), secrets.token_hex(16)
+    # Render every cell (no windowing), so that the page holds all outputs and prompts.
+    settings = folder / ".settings" / "@jupyterlab" / "notebook-extension"
+    settings.mkdir(parents=True)
+    (settings / "tracker.jupyterlab-settings").write_text(json.dumps({"windowingMode": "none"}))
     env = dict(os.environ, JUPYTERLAB_WORKSPACES_DIR=str(folder / ".workspaces"),
+               JUPYTERLAB_SETTINGS_DIR=str(folder / ".settings"),
                JUPYTER_RUNTIME_DIR=str(folder / ".runtime"))
     server = subprocess.Popen(
         [sys.executable, "-m", "jupyterlab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
@@ -82,22 +88,44 @@ def open_and_run_all(browser, lab, notebook):
     page.wait_for_selector(".jp-Notebook", timeout=120_000, state="attached")
     page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
                            state="attached")
-    page.click("text=Run")
-    page.click("text=Run All Cells")
-    deadline = time.time() + 180
-    time.sleep(3)
-    while time.time() < deadline:
-        busy = page.locator(".jp-InputPrompt:has-text('[*]')").count()
-        idle = page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count()
-        if busy == 0 and idle:
+    page.click(".lm-MenuBar-itemLabel:text-is('Edit')")           # so that every prompt is [ ]
+    page.click(".lm-Menu-itemLabel:text-is('Clear Outputs of All Cells')")
+    for _attempt in range(3):                       # a Run All sent while the kernel is
+        run_all(page)                               # still connecting can be dropped: retry
+        if started(page):
             break
-        time.sleep(1)
     else:
-        pytest.fail(f"{notebook} did not finish running in JupyterLab within 180 s")
+        pytest.fail(f"{notebook}: Run All Cells did not start any cell in JupyterLab")
+    deadline = time.time() + 180
+    while time.time() < deadline:
+        time.sleep(1)
+        prompts = page.locator(".jp-CodeCell .jp-InputPrompt").all_inner_texts()
+        if prompts and all(p.strip()[1:-2].isdigit() for p in prompts):
+            break                                  # every code cell shows [n]: it has run
+    else:
+        page.screenshot(path=f"/tmp/e2e-{notebook}.png")
+        pytest.fail(f"{notebook} did not finish running in JupyterLab within 180 s; "
+                    f"prompts: {prompts}")
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
     tracebacks = [t for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
     assert not tracebacks, tracebacks[:1]
     return page
+
+
+def run_all(page):
+    page.click(".lm-MenuBar-itemLabel:text-is('Run')")            # the menu, not a cell's text
+    page.click(".lm-Menu-itemLabel:text-is('Run All Cells')")
+
+
+def started(page, timeout=20.0):
+    """True once some code cell is running or has run ([*] or [n] in its prompt)."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        prompts = page.locator(".jp-CodeCell .jp-InputPrompt").all_inner_texts()
+        if any("*" in p or p.strip()[1:-2].isdigit() for p in prompts):
+            return True
+        time.sleep(0.5)
+    return False
 
 
 def widget_images(page):
