@@ -1,107 +1,296 @@
-"""Checks for the exercises, with feedback that names the typical mistake.
+"""The machinery behind the exercise checks: collect what the student's code gives, then judge it.
 
-Each exercise's test (in its otter test file) calls one function of `lessons.checks`, which
-uses the helpers here. A check raises AssertionError with a message written for the student:
-"not answered yet" for a blank answer, a named mistake ("you computed q p: ...") when the answer
-matches a typical wrong one, or the input, the expected and the given result otherwise. The
-inputs are random but seeded, so an answer cannot pass by returning fixed numbers, and every run
-gives the same verdict.
+Each question of `lessons.checks.lessonNN` is a `Check`, made by `function_check` (the student
+writes a function) or `value_check` (the student sets a variable). Checking happens in two steps
+that never share objects:
+
+1. **collect**: the student's function is called on the question's inputs (made from a seed),
+   or the variable is read, and every result is turned into plain data (`lessons.plain`);
+2. **judge**: the plain data are turned back into numbers, arrays and strings and compared with
+   the right answer, computed here from quatlib or an identity. A wrong result that matches a
+   typical mistake raises `Hint` with a sentence that names the mistake; anything else raises
+   `Hint` with what was expected.
+
+In a student's kernel, `grader.check("q1")` runs both steps in the kernel (otter's test calls the
+check). Under `make grade` the first step runs in a sandbox and the second in the grader's own
+process (`scripts/grade_exercises.py`), with the rules ("without calling X", `lessons.rules`)
+judged from the notebook's code. Hints never print the right answer of a predict or choose
+question, and every exception of the student's code becomes a sentence, never a traceback.
 """
 
 import inspect
+import ast
+import textwrap
 
 import numpy as np
 
+from . import plain
+from .plain import Function, Missing, Raised, Unsupported
+from .rules import uses_in_function
 
-def not_answered(value):
-    """True for a blank answer: None, or the `...` that the student version leaves."""
-    return value is None or value is Ellipsis
-
-
-def require_answer(value, name):
-    if not_answered(value):
-        raise AssertionError(f"not answered yet: write your answer for `{name}` where the `...` "
-                             f"is, run that cell, then run this check again")
+HIDDEN_SEEDS = (1, 2)       # the seeds of the hidden tests; the public tests use seed 0
 
 
-def require_function(function, name):
-    require_answer(function, name)
-    if not callable(function):
-        raise AssertionError(f"`{name}` must be a function (def {name}(...): ...); got "
-                             f"{type(function).__name__}")
+class Hint(AssertionError):
+    """A message for the student: what is wrong and, where it is a known mistake, why."""
 
 
-def as_array(value, name, shape):
-    """The student's result as a float array of the given shape, or a clear message."""
-    if not_answered(value):
-        raise AssertionError(f"not answered yet: `{name}` returned {value!r}; its body still "
-                             f"needs code (replace the `...`)")
+# ---------------------------------------------------------------------------------------------
+# Checks
+
+
+class Check:
+    """One question: how to collect the student's answer, and how to judge it."""
+
+    def __init__(self, kind, answer, judge, inputs=None, forbid=(), lesson=None):
+        self.kind, self.answer, self.judge = kind, answer, judge
+        self.inputs, self.forbid, self.lesson = inputs, tuple(forbid), lesson
+
+    def __call__(self, value, seed=0):
+        """Check the student's object (in the kernel): raise Hint unless it is right."""
+        record = self.collect(value, seed)
+        uses = None
+        if self.forbid and callable(value):
+            uses = sorted(set(uses_in_function(value, self.forbid)))
+        self.verdict(record, seed, uses)
+
+    # step 1: the student's side -----------------------------------------------------------
+    def collect(self, value, seed, call=None):
+        """Plain data of the answer: the variable, or the function's results on the inputs."""
+        if self.kind == "value":
+            return {"answer": plain.to_plain(value)}
+        if value is None or not callable(value):
+            answer = plain.to_plain(value) if value is not None else {"t": "none"}
+            return {"answer": answer, "results": []}
+        call = call or call_plain
+        results = [call(value, args) for args in inputs_for_student(self.inputs(seed))]
+        return {"answer": {"t": "function", "blank": is_blank(value)}, "results": results}
+
+    # step 2: the grader's side -----------------------------------------------------------
+    def verdict(self, record, seed, uses):
+        """Judge collected plain data; `uses` lists forbidden names the answer uses (or None)."""
+        answer = plain.from_plain(record["answer"])
+        if self.kind == "value":
+            if isinstance(answer, Missing):
+                raise Hint(f"`{self.answer}` is not defined: run the cell where you set it "
+                           f"(keep its name)")
+            if answer is None or answer is Ellipsis:
+                raise Hint(f"not answered yet: set `{self.answer}` where the `...` is, run "
+                           f"that cell, then run this check again")
+            self.judge(answer)
+            return
+        if isinstance(answer, Missing):
+            raise Hint(f"`{self.answer}` is not defined: run the cell with `def {self.answer}(...)` "
+                       f"first (keep the function's name)")
+        if answer is Ellipsis or answer is None:
+            raise Hint(f"not answered yet: write `def {self.answer}(...)` where the `...` is, "
+                       f"run that cell, then run this check again")
+        if not isinstance(answer, Function):
+            raise Hint(f"`{self.answer}` must be a function (`def {self.answer}(...):`), "
+                       f"not {describe(answer)}")
+        if answer.blank:
+            raise Hint(f"not answered yet: the body of `{self.answer}` is still `...`; write "
+                       f"your code there, run the cell, then run this check again")
+        if uses:
+            names = ", ".join(f"`{name}`" for name in uses)
+            raise Hint(f"write `{self.answer}` without {names}: the exercise practises the "
+                       f"formula itself (your function, or a function it calls, uses it)")
+        results = [plain.from_plain(r) for r in record["results"]]
+        self.judge(Answers(self.answer, self.inputs(seed), results))
+
+
+def function_check(answer, inputs, judge, forbid=()):
+    """A question whose answer is a function `answer`, called on each of `inputs(seed)`."""
+    return Check("function", answer, judge, inputs=inputs, forbid=forbid)
+
+
+def value_check(answer, judge):
+    """A question whose answer is the value of the variable `answer`."""
+    return Check("value", answer, judge)
+
+
+class Answers:
+    """The inputs of a function question with the student's decoded results, in order."""
+
+    def __init__(self, name, inputs, results):
+        self.name, self.inputs, self.results = name, inputs, results
+
+    def __iter__(self):
+        return iter(zip(self.inputs, self.results))
+
+
+def inputs_for_student(inputs):
+    """Fresh copies of the inputs, as they would arrive in the sandbox (plain data round trip),
+    so the student's code can neither see nor change the arrays the judge uses."""
+    return [plain.from_plain(plain.to_plain(tuple(args))) for args in inputs]
+
+
+def call_plain(function, args, timer=None):
+    """Call the student's function on `args`; its result or its exception as plain data."""
     try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise AssertionError(f"`{name}` must give numbers; got {value!r}") from None
+        result = function(*args)
+    except Exception as error:                      # the student's code, any error
+        return plain.raised(error)
+    try:
+        return plain.to_plain(result)
+    except Exception as error:                      # a value whose conversion raises
+        return plain.raised(error)
+
+
+def is_blank(function):
+    """True if the function's body is still the `...` (or `pass`) of the student version."""
+    try:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(function)))
+        node = next(n for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.Lambda)))
+    except (OSError, TypeError, SyntaxError, StopIteration):
+        code = getattr(function, "__code__", None)
+        return code is not None and not code.co_names and len(code.co_code) <= 8
+    body = node.body if isinstance(node.body, list) else [node.body]
+    for statement in body:
+        if isinstance(statement, ast.Pass):
+            continue
+        if isinstance(statement, ast.Expr) and isinstance(statement.value, ast.Constant) and (
+                statement.value.value is Ellipsis or isinstance(statement.value.value, str)):
+            continue
+        return False
+    return True
+
+
+# ---------------------------------------------------------------------------------------------
+# Helpers for judges
+
+
+def describe(value):
+    """A few words for a value a student gave, for messages."""
+    if value is None:
+        return "None"
+    if isinstance(value, Unsupported):
+        return f"an object of type {value.type_name}"
+    if isinstance(value, Function):
+        return "a function"
+    if isinstance(value, str):
+        return f"the string {value!r}"
+    if isinstance(value, bool):
+        return f"the bool {value}"
+    if isinstance(value, float):
+        return f"the number {value:g}"
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape}"
+    if isinstance(value, (list, tuple)):
+        return f"a {type(value).__name__} of {len(value)} items"
+    return type(value).__name__
+
+
+def shown(value, precision=4):
+    """An input or result printed for a message."""
+    if isinstance(value, (float, int, np.floating)):
+        return f"{float(value):.{precision}g}"
+    return np.array2string(np.asarray(value, dtype=float), precision=precision, suppress_small=True)
+
+
+def _numeric(value):
+    """An array of floats from numbers, arrays and (nested) lists or tuples of numbers, or None."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (float, int, np.ndarray)):
+        return np.asarray(value, dtype=float)
+    if isinstance(value, (list, tuple)):
+        parts = [_numeric(v) for v in value]
+        if any(p is None for p in parts):
+            return None
+        try:
+            return np.array(parts, dtype=float)
+        except ValueError:                      # ragged
+            return None
+    return None
+
+
+SHAPE_WORDS = {(): "one number", (3,): "3 numbers", (4,): "4 numbers [w, x, y, z]",
+               (3, 3): "a 3x3 matrix"}
+
+
+def numbers(value, shape, what, raised_hint=None, nan_hint=None):
+    """The student's value as a float array of `shape`, or a Hint that says what is wrong.
+
+    `what` names the value in messages ("`hamilton_product(p, q)` for p = ..., q = ...").
+    `raised_hint(raised)` may return a sentence for an exception of the student's code.
+    """
+    if isinstance(value, Raised):
+        extra = raised_hint(value) if raised_hint else None
+        raise Hint(f"{what} raised {value.type_name}: {value.message}"
+                   + (f". {extra}" if extra else ". Run it yourself on that input to see where"))
+    if (tuple(shape) == (4,) and isinstance(value, (list, tuple)) and len(value) == 2
+            and _numeric(value[1]) is not None and np.shape(_numeric(value[1])) == (3,)):
+        raise Hint(f"{what} gave two things, a scalar and a vector: put them into one array of "
+                   f"4 numbers, for example np.concatenate([[w], v])")
+    if value is None:
+        raise Hint(f"{what} gave None: a function without `return` gives None (did you forget "
+                   f"`return ...` at the end?)")
+    if value is Ellipsis:
+        raise Hint(f"{what} gave `...`: replace the `...` with your answer")
+    words = SHAPE_WORDS.get(tuple(shape), f"an array of shape {tuple(shape)}")
+    array = _numeric(value)
+    if array is None:
+        raise Hint(f"{what} must give {words}; got {describe(value)}")
     if array.shape != tuple(shape):
-        raise AssertionError(f"`{name}` must give an array of shape {tuple(shape)}; got shape "
-                             f"{array.shape}")
+        if array.size == int(np.prod(shape)) and array.size > 1:
+            raise Hint(f"{what} must give {words} (shape {tuple(shape)}); got shape {array.shape}: "
+                       f"the right numbers of values, arranged in the wrong shape (a nested list "
+                       f"or a column?)")
+        raise Hint(f"{what} must give {words} (shape {tuple(shape)}); got shape {array.shape}")
     if not np.all(np.isfinite(array)):
-        raise AssertionError(f"`{name}` gave NaN or infinity: {array}")
+        raise Hint(f"{what} gave NaN or infinity: {shown(array)}; "
+                   + (nan_hint or "a division by zero, or np.arccos of a number outside [-1, 1]?"))
     return array
 
 
-def call(function, name, *args):
-    """Call the student's function; turn a crash into a message that shows the input."""
-    try:
-        return function(*args)
-    except Exception as error:                      # the student's code, any error
-        shown = ", ".join(np.array2string(np.asarray(a), precision=4) for a in args)
-        raise AssertionError(f"`{name}({shown})` raised {type(error).__name__}: {error}") from None
+def number(value, what, raised_hint=None, nan_hint=None):
+    """The student's value as one float (a number, a 0-d array, or a 1-element list)."""
+    array = _numeric(value)
+    if array is not None and array.size == 1 and array.ndim <= 1:
+        array = array.reshape(())
+    return float(numbers(array if array is not None else value, (), what, raised_hint, nan_hint))
 
 
-def diagnose(given, expected, mistakes, context, atol=1e-9, same=None):
-    """Raise AssertionError unless `given` matches `expected`.
+def close(a, b, atol):
+    return np.shape(a) == np.shape(b) and np.allclose(a, b, atol=atol, rtol=0)
 
-    `mistakes` is a list of (typical wrong result, message); the first that matches `given`
-    names the mistake. `same(a, b)` decides matching (default: allclose with `atol`).
+
+def close_rotation(a, b, atol):
+    """a and b are the same rotation: a = b or a = -b (unit quaternions)."""
+    return close(a, b, atol) or close(a, -np.asarray(b), atol)
+
+
+def diagnose(given, expected, mistakes, context, atol=1e-9, same=None, reveal=True):
+    """Raise Hint unless `given` matches `expected`.
+
+    `mistakes`: (typical wrong result, message) pairs; the first that matches `given` names the
+    mistake. `same(a, b)` decides matching (default: equal within `atol`). With reveal=False the
+    catch-all message does not print the expected value (predict and choose questions).
     """
-    same = same or (lambda a, b: np.allclose(a, b, atol=atol))
+    same = same or (lambda a, b: close(a, b, atol))
     if same(given, expected):
         return
     for wrong, message in mistakes:
         if wrong is not None and np.shape(wrong) == np.shape(given) and same(given, wrong):
-            raise AssertionError(f"{message} ({context})")
-    raise AssertionError(f"not right yet for {context}: expected "
-                         f"{np.array2string(np.asarray(expected), precision=4)}, got "
-                         f"{np.array2string(np.asarray(given), precision=4)}")
-
-
-def same_rotation(a, b, atol=1e-9):
-    """True if unit quaternions a and b are the same rotation (a = b or a = -b)."""
-    return np.allclose(a, b, atol=atol) or np.allclose(a, -np.asarray(b), atol=atol)
+            raise Hint(f"{message} ({context})")
+    if reveal:
+        raise Hint(f"not right yet for {context}: expected {shown(expected)}, got {shown(given)}")
+    raise Hint(f"not right yet ({context}): {shown(given)} is not it, and it is not one of the "
+               f"typical mistakes either; reread the section the question names")
 
 
 def check_choice(choice, name, correct, why_not):
     """A multiple-choice answer: `correct` is the right letter, `why_not` explains the others."""
-    require_answer(choice, name)
-    letter = str(choice).strip().lower().strip("()")
+    if not isinstance(choice, str):
+        raise Hint(f"`{name}` must be a letter in quotes, such as \"a\"; got {describe(choice)}")
+    letter = choice.strip().lower().strip("()").strip()
     if letter == correct:
         return
     if letter in why_not:
-        raise AssertionError(f"({letter}) is not right: {why_not[letter]}")
-    raise AssertionError(f"`{name}` must be one of the letters {sorted([correct, *why_not])}; "
-                         f"got {choice!r}")
-
-
-def forbid(function, name, *names):
-    """Raise if the student's function body calls one of the quatlib functions `names`: the
-    exercise asks for the formula itself."""
-    try:
-        source = inspect.getsource(function)
-    except (OSError, TypeError):
-        return
-    for forbidden in names:
-        if f"{forbidden}(" in source:
-            raise AssertionError(f"write `{name}` from the formula, without calling "
-                                 f"`{forbidden}`: that is what the exercise practises")
+        raise Hint(f"({letter}) is not right: {why_not[letter]}")
+    raise Hint(f"`{name}` must be one of the letters {', '.join(sorted([correct, *why_not]))}, "
+               f"in quotes; got {choice!r}")
 
 
 def random_unit_quaternions(seed, n):

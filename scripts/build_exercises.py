@@ -72,6 +72,34 @@ def build(sources, student_root, build_root):
         print(f"{source.relative_to(ROOT)} -> {target.relative_to(student_root.parent)}")
 
 
+def reference_answers(source):
+    """The solution cells of an instructor notebook, as a student would type them, in order."""
+    notebook = nbformat.read(source, as_version=4)
+    answers, inside = [], False
+    for cell in notebook.cells:
+        marker = cell.source.strip().upper()
+        if cell.cell_type == "raw" and marker.startswith("# BEGIN SOLUTION"):
+            inside = True
+        elif cell.cell_type == "raw" and marker.startswith("# END SOLUTION"):
+            inside = False
+        elif inside and cell.cell_type == "code":
+            lines = [line for line in cell.source.splitlines()
+                     if line.strip() not in ("# BEGIN SOLUTION", "# END SOLUTION")]
+            answers.append("\n".join(line.split("  # SOLUTION")[0] for line in lines))
+    return answers
+
+
+def solved(student, source):
+    """The student notebook with every answer cell replaced by the reference answer."""
+    notebook = nbformat.read(student, as_version=4)
+    cells = [c for c in notebook.cells if "otter_answer_cell" in c.metadata.get("tags", [])]
+    answers = reference_answers(source)
+    assert len(cells) == len(answers), (student, len(cells), len(answers))
+    for cell, answer in zip(cells, answers):
+        cell.source = answer
+    return notebook
+
+
 def differences(committed, fresh):
     """Relative paths that differ between two folders (missing on either side included)."""
     comparison = filecmp.dircmp(committed, fresh)

@@ -1,8 +1,9 @@
 """The checks behind the exercises, one module per lesson (`lesson02.q1`, ...).
 
-Each `qN(answer, seed=0)` raises AssertionError with a message for the student, or returns
-quietly when the answer is right. The exercise notebooks call them from their otter tests; the
-classroom's hidden tests call the same checks with other seeds. Correct answers are computed
-(with quatlib or from identities), not stored, except the letters of the multiple-choice
-questions.
+Each `qN` is a `lessons.feedback.Check`. Called as `qN(answer, seed=0)` (otter's tests do this in
+the student's kernel) it raises `Hint` with a message for the student, or returns quietly when
+the answer is right; `make grade` uses its parts (`inputs`, `collect`, `verdict`) to run the
+student's code in a sandbox and judge the results outside it. The public tests use seed 0, the
+hidden tests the seeds in `lessons.feedback.HIDDEN_SEEDS`. Right answers are computed (with
+quatlib or from identities), not stored, except the letters of the multiple-choice questions.
 """

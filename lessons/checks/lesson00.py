@@ -4,48 +4,81 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, require_function, require_answer
+from ..feedback import Hint, check_choice, close, diagnose, function_check, numbers, shown, \
+    value_check
 
 
-def q1(axis_angle_quaternion, seed=0):
-    """axis_angle_quaternion(axis, degrees) -> the unit quaternion [w, x, y, z]."""
-    name = "axis_angle_quaternion"
-    require_function(axis_angle_quaternion, name)
+def _axis_angle_inputs(seed):
     rng = np.random.default_rng(seed)
-    for axis, degrees in zip(rng.normal(size=(5, 3)) * 2, rng.uniform(-170, 170, 5)):
-        given = as_array(call(axis_angle_quaternion, name, axis, degrees), name, (4,))
-        expected = quatlib.from_axis_angle(axis, np.radians(degrees))
-        unit_axis = axis / np.linalg.norm(axis)
+    axes = rng.normal(size=(6, 3)) * rng.uniform(0.3, 3, size=(6, 1))
+    degrees = np.concatenate([rng.uniform(-170, 170, 4), [180.0, 0.0]])
+    return list(zip(axes, degrees))
+
+
+def _axis_angle_judge(answers):
+    for (axis, degrees), result in answers:
+        what = f"`axis_angle_quaternion({shown(axis)}, {degrees:.4g})`"
+        given = numbers(result, (4,), what)
+        unit = axis / np.linalg.norm(axis)
         half = np.radians(degrees) / 2
+        expected = np.concatenate([[np.cos(half)], unit * np.sin(half)])
         mistakes = [
-            (np.concatenate([[np.cos(2 * half)], unit_axis * np.sin(2 * half)]),
-             "the angle inside q is half the rotation angle: cos(theta/2), a sin(theta/2)"),
-            (np.concatenate([[np.cos(degrees / 2)], unit_axis * np.sin(degrees / 2)]),
-             "degrees given where radians are expected: convert with np.radians first"),
+            (np.concatenate([[np.cos(2 * half)], unit * np.sin(2 * half)]),
+             "the angle inside q is half the rotation angle: cos(θ/2) and sin(θ/2), not cos θ "
+             "(lesson 00, 'A quaternion from an axis and an angle')"),
+            (np.concatenate([[np.cos(degrees / 2)], unit * np.sin(degrees / 2)]),
+             "degrees went into np.cos and np.sin, which expect radians: convert with np.radians"),
+            (np.concatenate([[np.cos(degrees)], unit * np.sin(degrees)]),
+             "degrees went into np.cos and np.sin (which expect radians), and the angle must be "
+             "halved: cos(θ/2), a sin(θ/2)"),
             (np.concatenate([[np.cos(half)], axis * np.sin(half)]),
-             "the axis must be a unit vector: divide it by its length first"),
-            (np.concatenate([unit_axis * np.sin(half), [np.cos(half)]]),
-             "quatlib's order is scalar first: [w, x, y, z], with w = cos(theta/2) first"),
+             "the axis must be a unit vector: divide it by its length first (np.linalg.norm)"),
+            (np.concatenate([unit * np.sin(half), [np.cos(half)]]),
+             "quatlib's order is scalar first: [w, x, y, z], with w = cos(θ/2) first"),
+            (np.concatenate([[np.sin(half)], unit * np.cos(half)]),
+             "cos goes with the scalar part and sin with the vector part: <cos(θ/2), a sin(θ/2)>"),
+            (np.concatenate([[np.cos(half)], -unit * np.sin(half)]),
+             "that is the rotation by -θ (the conjugate): the vector part is +a sin(θ/2)"),
+            (-expected, "that is -q: the same rotation, but the formula's quaternion has "
+                        "w = cos(θ/2); return the formula's sign"),
         ]
-        diagnose(given, expected, mistakes, f"axis {np.round(axis, 3)}, {degrees:.1f} degrees")
+        if not close(given, expected, 1e-9) and np.isclose(degrees, 0):
+            raise Hint(f"{what}: a turn by 0 degrees is the identity, and the formula gives "
+                       f"w = cos 0 = 1 for it; got {shown(given)}")
+        diagnose(given, expected, mistakes, f"axis {shown(axis, 3)}, {degrees:.1f} degrees")
 
 
-def q2(turned):
-    """Where a quarter turn about +z sends the vector (1, 0, 0)."""
-    require_answer(turned, "turned")
-    given = as_array(turned, "turned", (3,))
-    mistakes = [([0, -1, 0], "that is a turn of -90 degrees: a positive angle turns "
-                             "counter-clockwise when the axis points at you (right-hand rule)"),
-                ([1, 0, 0], "a quarter turn about z does move the x axis: only z stays put")]
+q1 = function_check("axis_angle_quaternion", _axis_angle_inputs, _axis_angle_judge,
+                    forbid=("quatlib",))
+
+
+def _turned_judge(turned):
+    if isinstance(turned, (list, tuple, np.ndarray)) and np.shape(turned) == (4,):
+        raise Hint("`turned` is a vector: give its 3 numbers (x, y, z), not a quaternion")
+    given = numbers(turned, (3,), "`turned`")
+    mistakes = [([0, -1, 0], "that is a turn by -90 degrees: with the axis pointing at you, a "
+                             "positive angle turns counter-clockwise (right-hand rule, lesson 00's "
+                             "conventions table)"),
+                ([1, 0, 0], "a quarter turn about z does move the x axis: only vectors along z "
+                            "stay put"),
+                ([-1, 0, 0], "that is a half turn (180 degrees), not a quarter turn"),
+                ([0, 0, 1], "a turn about z keeps the z component: (1, 0, 0) stays in the xy-plane"),
+                ([0, 0, -1], "a turn about z keeps the z component: (1, 0, 0) stays in the xy-plane")]
     diagnose(given, quatlib.rotate(quatlib.from_axis_angle([0, 0, 1], np.pi / 2), [1, 0, 0]),
-             mistakes, "90 degrees about z applied to (1, 0, 0)")
+             mistakes, "+90 degrees about z applied to (1, 0, 0)", atol=1e-6, reveal=False)
 
 
-def q3(choice):
-    """Which quaternion is a full turn of 360 degrees about any axis?"""
+q2 = value_check("turned", _turned_judge)
+
+
+def _full_turn_judge(choice):
     check_choice(choice, "answer_q3", "b", {
-        "a": "cos(360/2) = cos(180) = -1, so w = -1, not +1: the quaternion of a full turn is "
-             "-1 (the same rotation as +1, the double cover of lesson 05)",
-        "c": "that is a half turn (180 degrees) about z: w = cos(90 degrees) = 0",
-        "d": "a quaternion of any rotation has length 1; [0, 0, 0, 0] is not a rotation",
+        "a": "[1, 0, 0, 0] is the identity, which is the same rotation as a full turn; but the "
+             "question asks what the formula gives: evaluate cos(θ/2) and sin(θ/2) at θ = 360 "
+             "degrees (lesson 05 explains why two quaternions give one rotation)",
+        "c": "w = cos(θ/2) = 0 would need θ = 180 degrees: that is a half turn about z",
+        "d": "the formula always gives a unit quaternion (cos² + sin² = 1); [0, 0, 0, 0] is not one",
     })
+
+
+q3 = value_check("answer_q3", _full_turn_judge)

@@ -4,52 +4,83 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, random_unit_quaternions, \
-    require_answer, require_function
+from ..feedback import Hint, check_choice, diagnose, function_check, number, \
+    random_unit_quaternions, value_check
 
 
-def q1(rotation_angle, seed=0):
-    """rotation_angle(R) -> the angle in radians of the rotation matrix R, from its trace."""
-    name = "rotation_angle"
-    require_function(rotation_angle, name)
-    for q in random_unit_quaternions(seed, 6):
-        R = quatlib.to_matrix(q)
-        given = as_array(call(rotation_angle, name, R), name, ())
-        _, expected = quatlib.to_axis_angle(q)
+def _angle_inputs(seed):
+    qs = list(random_unit_quaternions(seed, 5))
+    rng = np.random.default_rng(seed + 100)
+    axis = rng.normal(size=3)
+    qs += [quatlib.from_axis_angle(axis, np.pi), quatlib.from_axis_angle(axis, 1e-4)]
+    return [(quatlib.to_matrix(q),) for q in qs]
+
+
+def _angle_judge(answers):
+    for (R,), result in answers:
         trace = np.trace(R)
-        mistakes = [
-            (np.degrees(expected), "that is in degrees; the exercise asks for radians"),
-            (np.arccos(np.clip(trace / 2, -1, 1)), "tr R = 1 + 2 cos(theta): subtract 1 before "
-                                                    "dividing by 2"),
-            (np.arccos(np.clip(trace - 1, -1, 1)), "tr R = 1 + 2 cos(theta): divide tr R - 1 by 2"),
-            (expected / 2, "that is half the angle (the angle inside the quaternion); the matrix's "
-                           "trace gives the whole rotation angle"),
-        ]
-        diagnose(given, expected, mistakes, f"a rotation by {np.degrees(expected):.1f} degrees",
-                 atol=1e-7)
+        expected = np.arccos(np.clip((trace - 1) / 2, -1, 1))
+        context = f"a rotation by {np.degrees(expected):.4g} degrees"
+        if not isinstance(result, float) and result is not None and np.shape(result) == (3, 3):
+            raise Hint(f"`rotation_angle(R)` must give one number, the angle, not a matrix ({context})")
+        nan = ("np.arccos is defined on [-1, 1] only, and at 180 degrees rounding can put "
+               "(tr R - 1) / 2 just below -1: clip it first (np.clip)") if expected > 3.1 else None
+        given = number(result, f"`rotation_angle(R)` for {context}", nan_hint=nan)
+        with np.errstate(all="ignore"):
+            mistakes = [
+                (np.degrees(expected), "that is in degrees; the exercise asks for radians"),
+                (np.arccos(np.clip(trace / 2, -1, 1)), "tr R = 1 + 2 cos θ: subtract 1 before "
+                                                        "dividing by 2"),
+                (np.arccos(np.clip(trace - 1, -1, 1)), "tr R = 1 + 2 cos θ: divide tr R - 1 by 2"),
+                (np.arccos(np.clip(trace - 0.5, -1, 1)), "operator precedence: trace - 1 / 2 is "
+                                                          "trace - 0.5; write (trace - 1) / 2"),
+                (expected / 2, "that is half the angle (the angle inside the quaternion); the "
+                               "trace gives the whole rotation angle"),
+                (2 * expected, "that is twice the angle: tr R = 1 + 2 cos θ gives θ itself"),
+                (np.arccos(np.clip((R.sum() - 1) / 2, -1, 1)), "the trace is the sum of the "
+                                                                "diagonal only (np.trace), not of "
+                                                                "all nine entries"),
+                ((trace - 1) / 2, "that is cos θ: take np.arccos of it"),
+            ]
+        diagnose(given, expected, mistakes, context, atol=1e-7)
 
 
-def q2(roll):
-    """At pitch +90: which roll makes (yaw 0, pitch 90, roll) the same as (30, 90, 0)?"""
-    require_answer(roll, "roll_q2")
-    given = as_array(roll, "roll_q2", ())
+q1 = function_check("rotation_angle", _angle_inputs, _angle_judge, forbid=("quatlib",))
+
+
+def _roll_judge(roll):
+    given = number(roll, "`roll_q2`")
     target = quatlib.from_euler("ZYX", np.radians([30, 90, 0]))
-    mine = quatlib.from_euler("ZYX", np.radians([0, 90, float(given)]))
-    if quatlib.angle_between(mine, target) < 1e-9:
+    mine = quatlib.from_euler("ZYX", np.radians([0, 90, given]))
+    if quatlib.angle_between(mine, target) < 1e-6:
         return
-    if np.isclose(given, 30):
-        raise AssertionError("at pitch +90 only yaw - roll matters: yaw 30, roll 0 has "
-                             "yaw - roll = 30, so with yaw 0 the roll must make 0 - roll = 30")
-    raise AssertionError(f"roll {float(given):g} gives another orientation: at pitch +90 the "
-                         f"orientation depends only on yaw - roll (lesson 01)")
+    wrapped = (given + 180) % 360 - 180
+    if np.isclose(wrapped, 30):
+        raise Hint("at pitch +90 the orientation depends only on yaw - roll (lesson 01, 'Euler "
+                   "angles and gimbal lock'): with yaw 0, which roll keeps yaw - roll as it was "
+                   "for (30, 90, 0)? Mind the sign")
+    if abs(given) < 2 * np.pi and not np.isclose(given, 0) and \
+            quatlib.angle_between(quatlib.from_euler("ZYX", np.radians([0, 90, np.degrees(given)])),
+                                  target) < 1e-6:
+        raise Hint("that looks like radians: give the roll in degrees")
+    if np.isclose(wrapped, 0):
+        raise Hint("with yaw 0 and roll 0 the 30 degrees of yaw are lost: at pitch +90 yaw and "
+                   "roll turn about the same axis, so the roll must make up for the yaw")
+    raise Hint(f"roll {given:g} gives another orientation: at pitch +90 only yaw - roll matters "
+               f"(lesson 01, 'Euler angles and gimbal lock')")
 
 
-def q3(choice):
-    """Where does the yaw-pitch-roll ('ZYX') description lock?"""
+q2 = value_check("roll_q2", _roll_judge)
+
+
+def _lock_judge(choice):
     check_choice(choice, "answer_q3", "c", {
-        "a": "at pitch 0 the three slider axes are perpendicular: the best case, not a lock",
-        "b": "at pitch 45 the yaw and roll axes are 45 degrees apart; the volume they span with "
-             "the pitch axis is cos(45) = 0.71, not 0",
-        "d": "every three-angle description has a lock somewhere (lesson 01's volume cos(pitch) "
-             "reaches 0); for 'ZYX' it is at pitch +-90",
+        "a": "at pitch 0 the three turning axes are perpendicular: the best case, not a lock",
+        "b": "at pitch 45 the yaw and roll axes are 45 degrees apart; the volume the three axes "
+             "span is cos(45°) = 0.71, not 0",
+        "d": "every three-angle description has a lock somewhere (lesson 01: the volume spanned "
+             "by the three turning axes reaches 0)",
     })
+
+
+q3 = value_check("answer_q3", _lock_judge)

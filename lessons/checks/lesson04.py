@@ -4,64 +4,102 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, forbid, not_answered, \
-    random_unit_quaternions, require_function, same_rotation
+from ..feedback import Hint, check_choice, close_rotation, diagnose, function_check, numbers, \
+    random_unit_quaternions, shown, value_check
+
+from ..plain import Raised
 
 
-def q1(quaternion_to_matrix, seed=0):
-    """quaternion_to_matrix(q) -> the 3x3 matrix M with M v = q v q^-1 (column vectors)."""
-    name = "quaternion_to_matrix"
-    require_function(quaternion_to_matrix, name)
-    forbid(quaternion_to_matrix, name, "quatlib.to_matrix", "to_matrix")
-    for q in random_unit_quaternions(seed, 6):
-        given = as_array(call(quaternion_to_matrix, name, q), name, (3, 3))
+def _to_matrix_inputs(seed):
+    return [(q,) for q in random_unit_quaternions(seed, 6)]
+
+
+def _halved_off_diagonal(q):
+    w, x, y, z = q
+    return np.array([[1 - (y * y + z * z), x * y - w * z, x * z + w * y],
+                     [x * y + w * z, 1 - (x * x + z * z), y * z - w * x],
+                     [x * z - w * y, y * z + w * x, 1 - (x * x + y * y)]])
+
+
+def _to_matrix_judge(answers):
+    for (q,), result in answers:
+        context = f"q = {shown(q, 3)}"
+        given = numbers(result, (3, 3), f"`quaternion_to_matrix(q)` for {context}")
         expected = quatlib.to_matrix(q)
-        mistakes = [(expected.T, "this is the row-vector matrix (the transpose), the one printed "
-                                 "on the slides: it rotates column vectors the other way")]
-        diagnose(given, expected, mistakes, f"q = {np.round(q, 3)}")
+        w = q[0]
+        mistakes = [
+            (expected.T, "this is the transpose (the row-vector matrix, the one printed on the "
+                         "slides): it turns column vectors the other way; swap the signs of the "
+                         "w terms off the diagonal"),
+            (_halved_off_diagonal(q), "every entry has a factor 2: 1 - 2(y² + z²), 2(xy - wz), ..."),
+            (expected - np.eye(3), "the diagonal entries are 1 - 2(y² + z²), ...: the 1 is missing"),
+            (quatlib.to_matrix(np.array([w, *(-q[1:])])), "that is M(q⁻¹) = Mᵀ, the inverse "
+                                                          "rotation: use q itself"),
+        ]
+        if np.allclose(given @ given.T, np.eye(3), atol=1e-9) and np.isclose(np.linalg.det(given), -1):
+            raise Hint(f"your matrix has determinant -1: a reflection, not a rotation; a sign of "
+                       f"one entry is off ({context})")
+        diagnose(given, expected, mistakes, context)
 
 
-def q2(matrix_to_quaternion, seed=0):
-    """matrix_to_quaternion(M) -> a unit quaternion of M, accurate near 180 degrees too."""
-    name = "matrix_to_quaternion"
-    require_function(matrix_to_quaternion, name)
-    forbid(matrix_to_quaternion, name, "quatlib.from_matrix", "from_matrix")
+q1 = function_check("quaternion_to_matrix", _to_matrix_inputs, _to_matrix_judge,
+                    forbid=("quatlib.to_matrix", "quatlib.rotate", "quatlib.Quaternion"))
+
+
+def _from_matrix_inputs(seed):
     rng = np.random.default_rng(seed)
     axes = rng.normal(size=(8, 3))
     angles = np.concatenate([rng.uniform(0.1, 3.0, 4), np.pi - np.array([1e-9, 0, 1e-5, 0])])
-    for axis, angle in zip(axes, angles):
-        q = quatlib.from_axis_angle(axis, angle)
-        M = quatlib.to_matrix(q)
-        context = f"a rotation by {np.degrees(angle):.6f} degrees about {np.round(axis / np.linalg.norm(axis), 3)}"
-        try:
-            result = matrix_to_quaternion(M)
-        except (ZeroDivisionError, FloatingPointError, ValueError) as error:
-            raise AssertionError(f"{type(error).__name__} for {context}: near 180 degrees w is "
-                                 f"about 0; compute the largest component first, not w") from None
-        if not_answered(result):
-            as_array(result, name, (4,))                       # says "not answered yet"
-        given = as_array(result, name, (4,)) if np.all(np.isfinite(np.asarray(result, float))) else None
-        if given is None:
-            raise AssertionError(f"NaN or infinity for {context}: the trace formula divides by "
-                                 f"4w, which is 0 at 180 degrees; pick the largest of "
-                                 f"w, x, y, z first")
+    return [(quatlib.to_matrix(quatlib.from_axis_angle(a, t)),) for a, t in zip(axes, angles)]
+
+
+def _from_matrix_judge(answers):
+    failed_far, failed_near = [], []
+    for index, ((M,), result) in enumerate(answers):
+        q = quatlib.from_matrix(M)
+        angle = quatlib.to_axis_angle(q)[1]
+        context = f"a rotation by {np.degrees(angle):.6f} degrees"
+        near = angle > np.pi - 1e-3
+        if isinstance(result, Raised) and result.type_name in ("ZeroDivisionError",
+                                                               "FloatingPointError"):
+            raise Hint(f"{result.type_name} for {context}: near 180 degrees w is about 0; compute "
+                       f"the largest of w, x, y, z first, and divide by 4 times that one")
+        given = numbers(result, (4,), f"`matrix_to_quaternion(M)` for {context}",
+                        nan_hint="the trace formula divides by 4w, which is 0 at 180 degrees; "
+                                 "pick the largest of w, x, y, z first")
         if not np.isclose(np.linalg.norm(given), 1, atol=1e-6):
-            raise AssertionError(f"your result is not unit (|q| = {np.linalg.norm(given):.6g}) "
-                                 f"for {context}")
-        if not same_rotation(given, q, atol=1e-6):
-            if same_rotation(given, quatlib.conjugate(q), atol=1e-6):
-                raise AssertionError(f"you found the inverse rotation for {context}: with column "
-                                     f"vectors, m21 - m12 = 4 w x (not m12 - m21)")
-            raise AssertionError(f"not the rotation of M for {context}; when x, y or z is the "
-                                 f"largest component, the others come from the symmetric sums "
-                                 f"m01 + m10 = 4 x y, ... (lesson 04)")
+            if close_rotation(given / np.linalg.norm(given), q, 1e-6):
+                raise Hint(f"your result is not unit (|q| = {np.linalg.norm(given):.6g}) for "
+                           f"{context}: the largest component is sqrt(its diagonal combination) / 2")
+            raise Hint(f"your result is not unit (|q| = {np.linalg.norm(given):.6g}) for {context}")
+        if close_rotation(given, q, 1e-6):
+            continue
+        if close_rotation(given, quatlib.conjugate(q), 1e-6):
+            raise Hint(f"you found the inverse rotation for {context}: with column vectors, "
+                       f"m21 - m12 = 4wx (not m12 - m21)")
+        (failed_near if near else failed_far).append(context)
+    if failed_near and not failed_far:
+        raise Hint(f"right away from 180 degrees, but not for {failed_near[0]}: there w is "
+                   f"nearly 0 and dividing by it loses everything; when x, y or z is the largest "
+                   f"component, compute it first and the others from the sums m01 + m10 = 4xy, ...")
+    if failed_far:
+        raise Hint(f"not the rotation of M for {failed_far[0]}: the largest component comes from "
+                   f"its diagonal combination (for w: 1 + m00 + m11 + m22 = 4w²), the others from "
+                   f"the off-diagonal differences and sums divided by 4 times it (lesson 04)")
 
 
-def q3(choice):
-    """What does the slides' printed matrix do to column vectors?"""
+q2 = function_check("matrix_to_quaternion", _from_matrix_inputs, _from_matrix_judge,
+                    forbid=("quatlib.from_matrix", "quatlib.from_matrix_naive",
+                            "quatlib.Quaternion"))
+
+
+def _slides_judge(choice):
     check_choice(choice, "answer_q3", "b", {
-        "a": "the slides' matrix is the transpose of quatlib's to_matrix(q); on column vectors it "
-             "turns by -theta (lesson 04, 'A mismatch on the slides')",
-        "c": "no formula of lesson 04 doubles the angle; the transpose turns back by the same angle",
-        "d": "it is orthonormal with determinant 1: a rotation, just the inverse one",
+        "a": "the slides' matrix is the transpose of M(q); the transpose of a rotation matrix is "
+             "its inverse (lesson 04, 'A mismatch on the slides')",
+        "c": "transposing does not change how far a matrix turns, only which way",
+        "d": "the transpose of a rotation matrix is orthonormal with determinant 1: a rotation",
     })
+
+
+q3 = value_check("answer_q3", _slides_judge)

@@ -4,44 +4,90 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, random_unit_quaternions, \
-    require_answer, require_function
+from ..feedback import Hint, check_choice, diagnose, function_check, number, \
+    random_unit_quaternions, value_check
 
 
-def q1(rotation_angle_between, seed=0):
-    """rotation_angle_between(p, q) -> the 3D angle (radians) between the orientations p, q."""
-    name = "rotation_angle_between"
-    require_function(rotation_angle_between, name)
+def _between_inputs(seed):
     qs = random_unit_quaternions(seed, 12)
-    for p, q in zip(qs[::2], qs[1::2]):
-        given = as_array(call(rotation_angle_between, name, p, q), name, ())
-        d = np.clip(p @ q, -1, 1)
+    pairs = list(zip(qs[::2], qs[1::2]))
+    negative = [(p, q) for p, q in pairs if p @ q < 0]
+    if not negative:                                  # make sure one pair has p . q < 0
+        pairs[0] = (pairs[0][0], -pairs[0][1])
+    pairs += [(qs[0], qs[0].copy()), (qs[1], -qs[1])]  # the same orientation, both signs
+    return pairs
+
+
+def _between_judge(answers):
+    for (p, q), result in answers:
+        d = float(p @ q)
+        context = f"p . q = {d:+.4f}"
+        nan = ("p . q can come out a hair above 1 in size through rounding (here p and q are "
+               "the same orientation): clip it to [-1, 1] before np.arccos") if abs(abs(d) - 1) < 1e-9 else None
+        given = number(result, f"`rotation_angle_between(p, q)` for {context}", nan_hint=nan)
+        c = np.clip(d, -1, 1)
+        expected = 2 * np.arccos(abs(c))
         mistakes = [
-            (2 * np.arccos(d), "q and -q are the same orientation: use |p . q| "
-                               "(this gives more than 180 degrees when p . q < 0)"),
-            (np.arccos(abs(d)), "that is the 4D angle, half the 3D rotation angle: multiply by 2"),
-            (np.degrees(2 * np.arccos(abs(d))), "that is in degrees; the exercise asks for radians"),
+            (2 * np.arccos(c), "q and -q are the same orientation: use |p . q| (without it the "
+                               "angle exceeds 180 degrees when p . q < 0: the long way round)"),
+            (np.arccos(abs(c)), "that is the 4D angle between p and q, half the 3D rotation angle"),
+            (np.arccos(c), "that is the 4D angle between p and q (half the 3D angle), and without "
+                           "|p . q| it takes the long way when p . q < 0"),
+            (np.degrees(expected), "that is in degrees; the exercise asks for radians"),
+            (np.degrees(2 * np.arccos(c)), "that is in degrees (radians are asked for), and "
+                                           "without |p . q| it is the long way round"),
+            (4 * np.arccos(abs(c)), "2 arccos|p . q| is already the 3D angle: no second doubling"),
+            (abs(c), "that is |p . q| itself, a cosine: the angle comes from np.arccos"),
         ]
-        diagnose(given, quatlib.angle_between(p, q), mistakes, f"p . q = {d:+.3f}", atol=1e-7)
+        diagnose(given, expected, mistakes, context, atol=1e-7)
 
 
-def q2(angle_degrees):
-    """Predict the 3D angle, in degrees, between orientations with p . q = -0.5."""
-    require_answer(angle_degrees, "angle_q2")
-    given = as_array(angle_degrees, "angle_q2", ())
-    mistakes = [(240, "240 degrees is the long way round: the rotation between two orientations "
-                      "is 2 arccos|p . q|, with the absolute value"),
-                (120 / 2, "the 4D angle is arccos(0.5) = 60 degrees; the 3D angle is twice it"),
-                (np.radians(120), "give the angle in degrees")]
-    diagnose(given, np.degrees(2 * np.arccos(0.5)), mistakes, "p . q = -0.5")
+q1 = function_check("rotation_angle_between", _between_inputs, _between_judge,
+                    forbid=("quatlib.angle_between", "quatlib.Quaternion"))
 
 
-def q3(choice):
-    """Does taking w >= 0 for every quaternion make all pairwise dot products >= 0?"""
+def _predict_judge(angle):
+    given = number(angle, "`angle_q2`")
+    d = -0.8
+    right = np.degrees(2 * np.arccos(abs(d)))
+    if abs(given - right) < 0.1:
+        return
+    hints = [
+        (np.degrees(2 * np.arccos(d)), "that is the long way round: q and -q are the same "
+                                       "orientation, so the angle uses |p . q| (lesson 05)"),
+        (np.degrees(np.arccos(d)), "that is the 4D angle between p and q, arccos(p . q): the 3D "
+                                   "rotation angle is not the 4D angle, and the sign of p . q "
+                                   "does not matter (q and -q)"),
+        (np.degrees(np.arccos(abs(d))), "that is the 4D angle arccos|p . q|; the 3D rotation "
+                                        "angle is related to it by the half-angle rule (lesson 05)"),
+        (2 * np.arccos(abs(d)), "that looks like radians: give degrees"),
+        (2 * np.arccos(d), "that looks like radians, and it is the long way round"),
+        (180 - right, "q and -q are the same orientation: the angle uses |p . q|, and "
+                      "2 arccos of it; no 180 - ... is needed"),
+        (180 + np.degrees(np.arccos(abs(d))), "that is more than 180 degrees: the shortest turn "
+                                              "between two orientations is at most 180"),
+    ]
+    for wrong, message in hints:
+        if abs(given - wrong) < 0.1:
+            raise Hint(message)
+    if given > 180:
+        raise Hint(f"{given:g} degrees is more than 180: the shortest turn between two "
+                   f"orientations is at most 180 degrees")
+    raise Hint(f"{given:g} is not it: the 3D angle between orientations is 2 arccos|p . q| "
+               f"(lesson 05, 'The half-angle claim')")
+
+
+q2 = value_check("angle_q2", _predict_judge)
+
+
+def _canonical_judge(choice):
     check_choice(choice, "answer_q3", "c", {
-        "a": "w >= 0 only fixes the first component; p = [0.1, 1, 0, 0] and q = [0.1, -1, 0, 0] "
-             "both have w > 0 and p . q = -0.99",
-        "b": "it does not: the sign of p . q depends on all four components (see (a)'s example "
-             "in the other answers' feedback)",
-        "d": "p . q can be negative even for canonical quaternions, so it is not always 1 either",
+        "a": "w >= 0 only fixes the first component: p = [0.6, 0.8, 0, 0] and q = [0.6, -0.8, 0, 0] "
+             "are unit, both have w > 0, and p . q = 0.36 - 0.64 = -0.28",
+        "b": "strictly positive w does not help: p = [0.6, 0.8, 0, 0] and q = [0.6, -0.8, 0, 0] "
+             "are unit, both have w = 0.6 > 0, and p . q = -0.28",
+        "d": "p . q = 1 only when p = q; different orientations have different dot products",
     })
+
+
+q3 = value_check("answer_q3", _canonical_judge)

@@ -4,8 +4,11 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, diagnose, forbid, not_answered, \
-    random_unit_quaternions, require_answer, require_function
+from ..feedback import Hint, diagnose, function_check, number, numbers, \
+    random_unit_quaternions, value_check
+
+NOT_FROM_THE_LIBRARY = ("quatlib.interpolation", "quatlib.power", "quatlib.splines",
+                        "quatlib.Quaternion")
 
 
 def _pairs(seed):
@@ -17,66 +20,101 @@ def _pairs(seed):
     return pairs
 
 
-def q1(my_slerp, seed=0):
-    """my_slerp(a, b, t) -> slerp from the slides' formula, the short way."""
-    name = "my_slerp"
-    require_function(my_slerp, name)
-    forbid(my_slerp, name, "quatlib.slerp", "slerp(")
-    for a, b in _pairs(seed):
-        for t in (0.0, 0.3, 0.75, 1.0):
-            with np.errstate(all="ignore"):
-                result = call(my_slerp, name, a, b, t)
-            if not_answered(result):
-                as_array(result, name, (4,))                   # says "not answered yet"
-            if np.allclose(a, b) and not np.all(np.isfinite(np.asarray(result, float))):
-                raise AssertionError("equal keys give theta = 0 and sin(theta) = 0: the formula "
-                                     "divides 0 by 0; when theta is (nearly) 0 use lerp's "
-                                     "weights 1 - t and t")
-            given = as_array(result, name, (4,))
-            d = a @ b
-            theta = np.arccos(np.clip(abs(d), -1, 1))
-            long_way = quatlib.slerp(a, b, t, shortest=False)
-            mistakes = [
-                (long_way, "a . b < 0: take -b, or slerp walks the long way round"),
-                (quatlib.slerp(b, a, t), "the weight sin((1 - t) theta) belongs to a and "
-                                         "sin(t theta) to b (at t = 0 the result must be a)"),
-                (quatlib.lerp(a, b if d >= 0 else -b, t),
-                 "that is lerp: its result is not unit; slerp's weights are the sines"),
-            ]
-            diagnose(given, quatlib.slerp(a, b, t), mistakes,
-                     f"a . b = {d:+.3f}, t = {t}", atol=1e-7)
-            if theta > 1e-6:
-                assert np.isclose(np.linalg.norm(given), 1, atol=1e-9), \
-                    f"your result is not unit for t = {t}: normalise"
+def _slerp_inputs(seed):
+    return [(a, b, t) for a, b in _pairs(seed) for t in (0.0, 0.3, 0.75, 1.0)]
 
 
-def q2(fixed_nlerp, seed=0):
-    """The fixed snippet: nlerp(a, b, t), the short way and of unit length."""
-    name = "fixed_nlerp"
-    require_function(fixed_nlerp, name)
-    for a, b in _pairs(seed)[:-1]:
-        for t in (0.25, 0.5, 0.9):
-            given = as_array(call(fixed_nlerp, name, a, b, t), name, (4,))
-            d = a @ b
-            mistakes = [
-                (quatlib.lerp(a, b if d >= 0 else -b, t), "your result is not unit: normalise "
-                                                          "(divide by its length)"),
-                (quatlib.nlerp(a, b, t, shortest=False), "a . b < 0: take -b first, or the "
-                                                         "airplane turns the long way round"),
-            ]
-            diagnose(given, quatlib.nlerp(a, b, t), mistakes, f"a . b = {d:+.3f}, t = {t}")
+def _nlerp(a, b, t):
+    q = (1 - t) * a + t * b
+    return q / np.linalg.norm(q)
 
 
-def q3(length):
-    """Predict |lerp(a, b, 1/2)| for a = 1 and b = 60 degrees about z."""
-    require_answer(length, "length_q3")
-    given = as_array(length, "length_q3", ())
-    a, b = quatlib.identity(), quatlib.from_axis_angle([0, 0, 1], np.radians(60))
-    mistakes = [(1.0, "lerp's point is on the chord, inside the sphere: shorter than 1"),
-                (np.cos(np.radians(30)), "cos 30 degrees is cos(theta/2) with the 3D angle 60, or "
-                                         "cos(theta) with the 4D angle 30; the length is "
-                                         "cos(theta/2) with the 4D angle theta = 30 degrees"),
-                (np.cos(np.radians(60)), "theta in cos(theta/2) is the 4D angle between a and b, "
-                                         "half the 3D angle: 30 degrees here")]
-    diagnose(given, quatlib.norm(quatlib.lerp(a, b, 0.5)), mistakes,
-             "a = identity, b = 60 degrees about z", atol=1e-4)
+def _slerp_judge(answers):
+    for (a, b, t), result in answers:
+        d = float(a @ b)
+        context = f"a . b = {d:+.3f}, t = {t}"
+        equal = np.allclose(a, b)
+        nan = ("a equals b here, so θ = 0 and the formula divides 0 by sin 0 = 0 (and rounding "
+               "can put a . b a hair above 1, outside np.arccos's [-1, 1]): clip a . b, and when "
+               "θ is (nearly) 0 return a (or lerp's weights 1 - t and t)") if equal else None
+        given = numbers(result, (4,), f"`my_slerp(a, b, {t})` for {context}", nan_hint=nan)
+        expected = quatlib.slerp(a, b, t)
+        near = b if d >= 0 else -b
+        theta = np.arccos(np.clip(abs(d), -1, 1))
+        mistakes = [
+            (-expected, "that is minus the right result: you negated a instead of b. Negate b "
+                        "when a . b < 0, so that the curve starts at a itself (at t = 0 it must "
+                        "return a)"),
+            (quatlib.slerp(a, b, t, shortest=False), "a . b < 0: replace b by -b first, or slerp "
+                                                     "walks the long way round"),
+            (quatlib.slerp(near, a, t), "the weight sin((1 - t)θ) belongs to a and sin(tθ) to b "
+                                        "(at t = 0 the result must be a)"),
+            (quatlib.lerp(a, near, t), "that is lerp: its result is not unit and its speed is not "
+                                       "constant; slerp's weights are the sines"),
+            (_nlerp(a, near, t), "that is nlerp: the same arc, but not at constant speed; use "
+                                 "the sine weights"),
+        ]
+        if theta > 1e-6:
+            mistakes.append(((np.sin((1 - t) * 2 * theta) * a + np.sin(t * 2 * theta) * near)
+                             / np.sin(2 * theta), "θ is the 4D angle between a and b, "
+                                                  "arccos(a . b), not twice it"))
+        diagnose(given, expected, mistakes, context, atol=1e-7)
+
+
+q1 = function_check("my_slerp", _slerp_inputs, _slerp_judge, forbid=NOT_FROM_THE_LIBRARY)
+
+
+def _nlerp_inputs(seed):
+    return [(a, b, t) for a, b in _pairs(seed)[:-1] for t in (0.25, 0.5, 0.9)]
+
+
+def _nlerp_judge(answers):
+    for (a, b, t), result in answers:
+        d = float(a @ b)
+        context = f"a . b = {d:+.3f}, t = {t}"
+        given = numbers(result, (4,), f"`fixed_nlerp(a, b, {t})` for {context}")
+        near = b if d >= 0 else -b
+        expected = quatlib.nlerp(a, b, t)
+        chord = (1 - t) * a + t * near
+        mistakes = [
+            (-expected, "that is minus the right result: you negated a instead of b; negate b "
+                        "when a . b < 0, so that the result at t = 0 is a itself"),
+            (chord, "your result is not unit: divide it by its length (np.linalg.norm)"),
+            (chord / (chord @ chord), "divide by the length |q|, not by |q|²"),
+            (quatlib.nlerp(a, b, t, shortest=False), "a . b < 0: take -b first, or the airplane "
+                                                     "turns the long way round"),
+            ((1 - t) * a + t * b, "both bugs are still there: take -b when a . b < 0, and "
+                                  "normalise the result"),
+            (quatlib.slerp(a, b, t), "that is slerp; the snippet is nlerp: fix it, keep the "
+                                     "straight blend and normalise it"),
+        ]
+        diagnose(given, expected, mistakes, context)
+
+
+q2 = function_check("fixed_nlerp", _nlerp_inputs, _nlerp_judge,
+                    forbid=NOT_FROM_THE_LIBRARY)
+
+
+def _length_judge(length):
+    given = number(length, "`length_q3`")
+    expected = np.cos(np.radians(15))
+    if abs(given - expected) < 1e-4:
+        return
+    hints = [
+        (1.0, "lerp's point lies on the chord between a and b, inside the sphere: shorter than 1"),
+        (np.cos(np.radians(30)), "not quite: which angle separates a and b in 4D (the half-angle "
+                                 "rule), and where is the midpoint of the chord between them?"),
+        (np.cos(np.radians(60)), "60 degrees is the 3D angle; a and b are separated in 4D by "
+                                 "another angle (the half-angle rule)"),
+        (np.cos(np.radians(45)), "a and b are not 90 degrees apart in 4D: use a . b"),
+        (np.cos(15), "15 in np.cos is in radians: convert degrees with np.radians"),
+        (np.cos(30), "np.cos takes radians, and check which angle you need"),
+    ]
+    for wrong, message in hints:
+        if abs(given - wrong) < 1e-4:
+            raise Hint(message)
+    raise Hint(f"{given:.4f} is not it: the midpoint of the chord between two unit vectors an angle "
+               f"φ apart is at distance cos(φ/2) from the centre; which φ separates a and b in 4D?")
+
+
+q3 = value_check("length_q3", _length_judge)

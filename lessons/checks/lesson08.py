@@ -4,68 +4,106 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, forbid, require_function
+from ..feedback import check_choice, close_rotation, diagnose, function_check, numbers, \
+    value_check
 
 
-def _keys(seed, spread=0.8):
+def _keys(seed, spread=0.8, n=5):
     rng = np.random.default_rng(seed)
     start = quatlib.normalize(rng.normal(size=4))
-    steps = quatlib.from_rotation_vector(spread * rng.normal(size=(4, 3)))
+    steps = quatlib.from_rotation_vector(spread * rng.normal(size=(n - 1, 3)))
     keys = [start]
     for step in steps:
         keys.append(quatlib.multiply(step, keys[-1]))
     return quatlib.align_signs(np.array(keys))
 
 
-def q1(squad_control, seed=0):
-    """squad_control(q_prev, q, q_next) -> the control quaternion a_i of the slides."""
-    name = "squad_control"
-    require_function(squad_control, name)
-    forbid(squad_control, name, "squad_controls")
+def _control_inputs(seed):
     keys = _keys(seed)
-    expected_all = quatlib.squad_controls(keys)
-    for i in (1, 2, 3):
-        q_prev, q, q_next = keys[i - 1], keys[i], keys[i + 1]
-        given = as_array(call(squad_control, name, q_prev, q, q_next), name, (4,))
+    return [(keys[i - 1], keys[i], keys[i + 1]) for i in (1, 2, 3)]
+
+
+def _control_judge(answers):
+    for index, ((q_prev, q, q_next), result) in enumerate(answers, start=1):
+        context = f"interior key {index}"
+        given = numbers(result, (4,), f"`squad_control(q_prev, q, q_next)` for {context}")
         inv = quatlib.inverse(q)
         to_prev = quatlib.log(quatlib.multiply(inv, q_prev))
         to_next = quatlib.log(quatlib.multiply(inv, q_next))
+        expected = quatlib.squad_controls(np.array([q_prev, q, q_next]))[1]
+        right_side = quatlib.log(quatlib.multiply(q_prev, inv)) + quatlib.log(quatlib.multiply(q_next, inv))
         mistakes = [
+            (-expected, "that is -a_i: the same rotation, but the formula's sign matters here "
+                        "(squad slerps between controls without flipping): return q_i exp(...)"),
             (quatlib.multiply(q, quatlib.exp((to_prev + to_next) / 4)),
-             "the exponent has a minus sign: a_i = q_i exp(-(log(q_i^-1 q_i-1) + log(q_i^-1 q_i+1)) / 4)"),
-            (quatlib.multiply(q, quatlib.exp(-(to_prev + to_next) / 2)), "divide the sum of the "
-                                                                       "two logarithms by 4, not 2"),
+             "the exponent has a minus sign: a_i = q_i exp(-(log(q_i⁻¹ q_i-1) + log(q_i⁻¹ q_i+1)) / 4)"),
+            (quatlib.multiply(q, quatlib.exp(-(to_prev + to_next) / 2)),
+             "divide the sum of the two logarithms by 4, not 2"),
+            (quatlib.multiply(q, quatlib.exp(-(to_prev + to_next))),
+             "divide the sum of the two logarithms by 4"),
             (quatlib.multiply(quatlib.exp(-(to_prev + to_next) / 4), q),
              "exp(...) goes on the right of q_i: a_i = q_i exp(...), not exp(...) q_i"),
+            (quatlib.exp(-(to_prev + to_next) / 4), "a_i = q_i exp(...): multiply the exponential "
+                                                    "by q_i on the left"),
+            (quatlib.multiply(q, quatlib.exp(-right_side / 4)),
+             "q_i⁻¹ goes on the left inside the logarithms: log(q_i⁻¹ q_i-1), not log(q_i-1 q_i⁻¹)"),
+            (quatlib.multiply(q, quatlib.exp(-(to_prev - to_next) / 4)),
+             "the two logarithms are added, not subtracted"),
         ]
-        diagnose(given, expected_all[i], mistakes, f"interior key {i}")
+        diagnose(given, expected, mistakes, context)
 
 
-def q2(fixed_squad, seed=0):
-    """The fixed snippet: squad(q0, q1, a0, a1, t) that does not flip signs inside."""
-    name = "fixed_squad"
-    require_function(fixed_squad, name)
-    forbid(fixed_squad, name, "quatlib.squad")
-    keys = quatlib.align_signs(quatlib.from_euler("ZYX", np.radians(
-        [[0, 0, 0], [150, 40, -60], [300, -20, 80], [420, 50, -10]])))
+q1 = function_check("squad_control", _control_inputs, _control_judge,
+                    forbid=("quatlib.squad_controls", "quatlib.interpolate", "quatlib.splines",
+                            "quatlib.Quaternion"))
+
+
+def _squad_inputs(seed):
+    keys = _keys(seed + 10, spread=1.6, n=6)
     controls = quatlib.squad_controls(keys)
-    for k in range(3):
-        for t in (0.2, 0.5, 0.8):
-            args = (keys[k], keys[k + 1], controls[k], controls[k + 1], t)
-            given = as_array(call(fixed_squad, name, *args), name, (4,))
-            flipping = quatlib.slerp(quatlib.slerp(*args[:2], t), quatlib.slerp(*args[2:4], t),
-                                     2 * t * (1 - t))
-            mistakes = [(flipping, "the inner slerps must not flip signs: use shortest=False in "
-                                   "all three (the controls a_i . a_i+1 are negative here)")]
-            diagnose(given, quatlib.squad(*args), mistakes, f"segment {k}, t = {t}",
-                     same=lambda a, b: np.allclose(a, b, atol=1e-9))
+    return [(keys[k], keys[k + 1], controls[k], controls[k + 1], t)
+            for k in range(len(keys) - 1) for t in (0.2, 0.5, 0.8)]
 
 
-def q3(choice):
-    """How smooth is squad through evenly spaced keys?"""
+def _squad_judge(answers):
+    for (q0, q1_, a0, a1, t), result in answers:
+        context = f"t = {t}, q0 . q1 = {q0 @ q1_:+.3f}, a0 . a1 = {a0 @ a1:+.3f}"
+        given = numbers(result, (4,), f"`fixed_squad(q0, q1, a0, a1, {t})` for {context}")
+        expected = quatlib.squad(q0, q1_, a0, a1, t)
+        s = quatlib.slerp
+
+        def variant(short_keys, short_controls, short_outer, weight=2 * t * (1 - t)):
+            return s(s(q0, q1_, t, shortest=short_keys), s(a0, a1, t, shortest=short_controls),
+                     weight, shortest=short_outer)
+
+        all_three = "the sign flips come from shortest=True: use shortest=False in all three slerps"
+        mistakes = [
+            (variant(True, True, True), "the inner slerps flip signs when a dot product is "
+                                        "negative: use shortest=False in all three slerps"),
+            (variant(True, True, False), all_three + " (the inner ones still flip)"),
+            (variant(False, True, False), all_three + " (the controls' slerp still flips)"),
+            (variant(True, False, False), all_three + " (the keys' slerp still flips)"),
+            (variant(False, False, True), all_three + " (the outer slerp still flips)"),
+            (variant(False, True, True), all_three),
+            (variant(True, False, True), all_three),
+            (variant(False, False, False, t), "the outer weight is 2t(1 - t), as in the snippet"),
+        ]
+        diagnose(given, expected, mistakes, context, atol=1e-9,
+                 same=lambda a, b: close_rotation(a, b, 1e-9))
+
+
+q2 = function_check("fixed_squad", _squad_inputs, _squad_judge,
+                    forbid=("quatlib.squad", "quatlib.interpolate", "quatlib.splines",
+                            "quatlib.Quaternion"))
+
+
+def _smoothness_judge(choice):
     check_choice(choice, "answer_q3", "b", {
-        "a": "piecewise slerp is the one whose angular velocity jumps at the keys; squad's "
-             "controls make it continuous",
-        "c": "squad's angular acceleration jumps at the keys (lesson 08 measured it): C1, not C2",
+        "a": "that is piecewise slerp; squad's controls make the angular velocity continuous at "
+             "the keys",
+        "c": "squad's angular acceleration jumps at the keys (lesson 08 measured it)",
         "d": "squad passes through every key: the weight 2t(1 - t) is 0 at both ends of a segment",
     })
+
+
+q3 = value_check("answer_q3", _smoothness_judge)

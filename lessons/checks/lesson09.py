@@ -4,44 +4,90 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, require_answer, require_function
+from ..feedback import Hint, check_choice, diagnose, function_check, number, numbers, \
+    value_check
 
 
-def q1(speed):
-    """Predict slerp's angular speed (deg/s) between keys 60 degrees apart, 1.5 s apart."""
-    require_answer(speed, "speed_q1")
-    given = as_array(speed, "speed_q1", ())
-    mistakes = [(60, "the keys are 1.5 s apart: divide the 60 degrees by 1.5 s"),
-                (20, "60 degrees is already the 3D angle; no halving: 60 / 1.5"),
-                (90, "speed is angle / time: 60 / 1.5, not 60 x 1.5")]
-    diagnose(given, 60 / 1.5, mistakes, "keys 60 degrees and 1.5 s apart", atol=1e-6)
+def _speed_judge(speed):
+    given = number(speed, "`speed_q1`")
+    if abs(given - 60 / 1.5) < 1e-6:
+        return
+    hints = [(60, "60 degrees is the angle between the keys, not the speed: how long does slerp "
+                  "take to turn it?"),
+             (90, "a speed is an angle per time, not an angle times a time"),
+             (20, "60 degrees is already the 3D angle between the orientations: no halving"),
+             (80, "60 degrees is already the 3D angle between the orientations: no doubling"),
+             (30, "the keys are 1.5 s apart"),
+             (np.radians(60) / 1.5, "that is in radians per second; give degrees per second"),
+             (0.025, "that is seconds per degree: the speed is the angle divided by the time")]
+    for wrong, message in hints:
+        if abs(given - wrong) < 1e-3:
+            raise Hint(message)
+    raise Hint(f"{given:g} is not it: slerp turns at a constant angular speed from one key to "
+               f"the next (lesson 09)")
 
 
-def q2(choice):
-    """Do nlerp and slerp trace the same curve of orientations between two keys?"""
+q1 = value_check("speed_q1", _speed_judge)
+
+
+def _curves_judge(choice):
     check_choice(choice, "answer_q2", "a", {
         "b": "nlerp's points are lerp's pushed out onto the sphere, which lands them on the same "
-             "great arc; only their timing differs",
-        "c": "they do differ: nlerp moves slowly near the keys and fast in the middle",
-        "d": "squad differs from slerp; nlerp and slerp share the arc",
+             "great arc as slerp's; what differs? (lesson 09's speed plot)",
+        "c": "they do differ in something: look at lesson 09's speed plot",
+        "d": "squad's curve bends towards its controls; nlerp stays on the arc between the keys",
     })
 
 
-def q3(angular_speed, seed=0):
-    """angular_speed(path, times) -> the angular speed (rad/s) at each interior sample, from
-    the 3D angle between the two neighbouring samples."""
-    name = "angular_speed"
-    require_function(angular_speed, name)
+q2 = value_check("answer_q2", _curves_judge)
+
+
+def _speed_inputs(seed):
     rng = np.random.default_rng(seed)
     keys = quatlib.align_signs(quatlib.normalize(rng.normal(size=(4, 4))))
     times = np.sort(rng.uniform(0, 3, 60))
     times = (times - times[0]) / (times[-1] - times[0]) * 3
     path = quatlib.interpolate(keys, times, "squad")
-    given = as_array(call(angular_speed, name, path, times), name, (len(times) - 2,))
-    angles = quatlib.angle_between(path[2:], path[:-2])
-    expected = angles / (times[2:] - times[:-2])
-    mistakes = [(angles / 2 / (times[2:] - times[:-2]), "angle_between already gives the 3D angle: "
-                                                        "no factor 1/2"),
-                (angles / (times[1:-1] - times[:-2]), "the two neighbours are t[i+1] - t[i-1] apart"),
-                (np.degrees(expected), "give the speed in radians per second")]
-    diagnose(given, expected, mistakes, "a squad path sampled at uneven times", atol=1e-9)
+    path = path * rng.choice([-1.0, 1.0], size=(len(path), 1))      # signs that flip
+    return [(path, times)]
+
+
+def _speed_judge_path(answers):
+    ((path, times), result), = list(answers)
+    n = len(times)
+    what = "`angular_speed(path, times)` on a path sampled at uneven times (signs flipping)"
+    if isinstance(result, (list, tuple, np.ndarray)) and np.size(result) in (n - 1, n) and np.ndim(result) == 1:
+        raise Hint(f"{what} gave {np.size(result)} speeds; there is one per interior sample "
+                   f"i = 1 .. n - 2, so n - 2 = {n - 2}")
+    given = numbers(result, (n - 2,), what)
+    dots = np.clip(np.einsum("ij,ij->i", path[2:], path[:-2]), -1, 1)
+    angles = 2 * np.arccos(np.abs(dots))
+    span = times[2:] - times[:-2]
+    expected = angles / span
+    with np.errstate(all="ignore"):
+        mistakes = [(2 * np.arccos(dots) / span, "the samples' signs flip along this path: q and "
+                                                 "-q are the same orientation, so use |p . q| (or "
+                                                 "quatlib.angle_between)"),
+                    (angles / 2 / span, "the 3D angle is 2 arccos|p . q| (quatlib.angle_between "
+                                        "gives it): no factor 1/2"),
+                    (np.arccos(np.abs(dots)) / span, "arccos|p . q| is the 4D angle: the 3D angle "
+                                                     "is twice it"),
+                    (angles / (times[1:-1] - times[:-2]), "samples i - 1 and i + 1 are "
+                                                          "t[i+1] - t[i-1] apart"),
+                    (angles / (times[2:] - times[1:-1]), "samples i - 1 and i + 1 are "
+                                                         "t[i+1] - t[i-1] apart"),
+                    (angles / (2 * (times[1] - times[0])), "the times are uneven: divide by "
+                                                           "t[i+1] - t[i-1] at each sample"),
+                    (np.degrees(expected), "give the speed in radians per second")]
+    forward = np.clip(np.einsum("ij,ij->i", path[2:], path[1:-1]), -1, 1)
+    mistakes.append((2 * np.arccos(np.abs(forward)) / span,
+                     "the angle is between samples i - 1 and i + 1, the two neighbours"))
+    mistakes.append((2 * np.arccos(np.abs(forward)) / (times[2:] - times[1:-1]),
+                     "that is the speed between samples i and i + 1; the question asks for the "
+                     "angle between samples i - 1 and i + 1 over the time between them"))
+    diagnose(given, expected, mistakes, "a squad path sampled at uneven times, with sign flips",
+             atol=1e-9)
+
+
+q3 = function_check("angular_speed", _speed_inputs, _speed_judge_path,
+                    forbid=("quatlib.angular_velocity",))

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, check_choice, diagnose, forbid, require_function
+from ..feedback import check_choice, diagnose, function_check, numbers, shown, value_check
 
 
 def _controls(seed):
@@ -12,53 +12,93 @@ def _controls(seed):
     c = [quatlib.normalize(rng.normal(size=4))]
     for step in quatlib.from_rotation_vector(0.9 * rng.normal(size=(3, 3))):
         c.append(quatlib.multiply(step, c[-1]))
-    return np.array(c)
-
-
-def q1(cubic_bezier, seed=0):
-    """cubic_bezier(c0, c1, c2, c3, t) -> De Casteljau with slerp, controls used as given."""
-    name = "cubic_bezier"
-    require_function(cubic_bezier, name)
-    forbid(cubic_bezier, name, "bezier")
-    c = _controls(seed)
+    c = np.array(c)
     c[2] = -c[2]                                             # a control given with the other sign
-    for t in (0.0, 0.2, 0.5, 0.85, 1.0):
-        given = as_array(call(cubic_bezier, name, *c, t), name, (4,))
+    return c
+
+
+def _bezier_inputs(seed):
+    c = _controls(seed)
+    return [(*c, t) for t in (0.0, 0.2, 0.5, 0.85, 1.0)]
+
+
+def _bezier_judge(answers):
+    for (c0, c1, c2, c3, t), result in answers:
+        c = np.array([c0, c1, c2, c3])
+        given = numbers(result, (4,), f"`cubic_bezier(c0, c1, c2, c3, {t})`")
         expected = quatlib.splines.bezier(c, t)
-        s = lambda a, b: quatlib.slerp(a, b, t)              # noqa: E731  (the mistake: shortest)
-        flipping = s(s(s(c[0], c[1]), s(c[1], c[2])), s(s(c[1], c[2]), s(c[2], c[3])))
+
+        def casteljau(step):
+            first = [step(c[i], c[i + 1]) for i in range(3)]
+            second = [step(first[0], first[1]), step(first[1], first[2])]
+            return step(second[0], second[1])
+
+        def nl(a, b):
+            q = (1 - t) * a + t * b
+            return q / np.linalg.norm(q)
+
         lerped = c[0] * (1 - t) ** 3 + 3 * c[1] * (1 - t) ** 2 * t + 3 * c[2] * (1 - t) * t ** 2 + c[3] * t ** 3
-        mistakes = [(flipping, "De Casteljau uses the controls as given: slerp(..., "
-                               "shortest=False) in all six slerps"),
-                    (lerped, "that is the Euclidean Bezier curve (lerps): it leaves the sphere; "
-                             "use slerp at each level")]
+        mistakes = [
+            (casteljau(lambda a, b: quatlib.slerp(a, b, t)),
+             "De Casteljau uses the controls as given: slerp(..., shortest=False) in all six "
+             "slerps (one control here comes with the other sign)"),
+            (lerped, "that is the Euclidean Bezier curve (lerps): it leaves the sphere; use slerp "
+                     "at each level"),
+            (lerped / np.linalg.norm(lerped), "that is the Euclidean Bezier curve pushed onto the "
+                                              "sphere, not De Casteljau with slerp"),
+            (casteljau(nl), "that is De Casteljau with nlerp; use slerp at each level"),
+            (quatlib.splines.bezier(c, 1 - t), "the curve runs backwards: slerp(a, b, t) starts "
+                                               "at a, so at t = 0 the result must be c0"),
+            (quatlib.slerp(quatlib.slerp(c0, c1, t, shortest=False),
+                           quatlib.slerp(c2, c3, t, shortest=False), t, shortest=False),
+             "each level slerps neighbours: c0-c1, c1-c2, c2-c3, then the neighbours of those, "
+             "three levels in all"),
+        ]
         diagnose(given, expected, mistakes, f"t = {t}")
 
 
-def q2(tangent, seed=0):
-    """tangent(r_before, r_after, d_before, d_after) -> Catmull-Rom's angular velocity at a key
-    from the chord rates before and after it and the two segment durations."""
-    name = "tangent"
-    require_function(tangent, name)
+q1 = function_check("cubic_bezier", _bezier_inputs, _bezier_judge,
+                    forbid=("quatlib.splines", "quatlib.interpolate", "quatlib.squad",
+                            "quatlib.Quaternion"))
+
+
+def _tangent_inputs(seed):
     rng = np.random.default_rng(seed)
-    for _ in range(5):
-        r_before, r_after = rng.normal(size=(2, 3))
-        d_before, d_after = rng.uniform(0.3, 3, 2)
-        given = as_array(call(tangent, name, r_before, r_after, d_before, d_after), name, (3,))
-        expected = (d_after * r_before + d_before * r_after) / (d_before + d_after)
+    return [(*rng.normal(size=(2, 3)), *rng.uniform(0.3, 3, 2)) for _ in range(5)]
+
+
+def _tangent_judge(answers):
+    for (r_before, r_after, d_before, d_after), result in answers:
+        context = f"durations {d_before:.2f} s and {d_after:.2f} s"
+        given = numbers(result, (3,), f"`tangent(r_before, r_after, {d_before:.3g}, {d_after:.3g})`")
+        total = d_before + d_after
+        expected = (d_after * r_before + d_before * r_after) / total
         mistakes = [((r_before + r_after) / 2, "the plain average is right only for equal "
                                                "durations: weight each rate by the *other* "
                                                "segment's duration"),
-                    ((d_before * r_before + d_after * r_after) / (d_before + d_after),
+                    ((d_before * r_before + d_after * r_after) / total,
                      "the weights are swapped: the rate before the key is weighted by the "
-                     "duration after it")]
-        diagnose(given, expected, mistakes, f"durations {d_before:.2f} s and {d_after:.2f} s")
+                     "duration after it"),
+                    (d_after * r_before + d_before * r_after, "divide the weighted sum by the "
+                                                              "total duration d_before + d_after"),
+                    ((r_before / d_before + r_after / d_after) / 2, "the chord rates are already "
+                                                                    "per second: do not divide "
+                                                                    "them by the durations"),
+                    ((r_after - r_before) / total, "the tangent blends the two rates; it is not "
+                                                   "their difference"),
+                    (r_before + r_after, "the two rates are blended (a weighted average), not added")]
+        diagnose(given, expected, mistakes, context)
 
 
-def q3(choice):
-    """Which of these interpolations has a continuous angular acceleration (C2)?"""
+q2 = function_check("tangent", _tangent_inputs, _tangent_judge, forbid=("quatlib.splines",))
+
+
+def _c2_judge(choice):
     check_choice(choice, "answer_q3", "d", {
-        "a": "piecewise slerp is only C0: its angular velocity jumps at every key",
-        "b": "squad is C1 at best (for evenly spaced keys): its angular acceleration jumps",
-        "c": "Catmull-Rom is C1: lesson 10 measured a jump of the angular acceleration at the keys",
+        "a": "piecewise slerp's angular velocity already jumps at every key",
+        "b": "squad's angular acceleration jumps at the keys (lesson 08 measured it)",
+        "c": "lesson 10 measured Catmull-Rom's angular acceleration at the keys: it jumps",
     })
+
+
+q3 = value_check("answer_q3", _c2_judge)

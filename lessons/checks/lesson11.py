@@ -4,55 +4,102 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import as_array, call, diagnose, forbid, random_unit_quaternions, \
-    require_answer, require_function, same_rotation
+from ..feedback import Hint, close, close_rotation, diagnose, function_check, number, numbers, \
+    random_unit_quaternions, shown, value_check
 
 
-def q1(view_rotation, seed=0):
-    """view_rotation(q) -> the 3x3 part of the view matrix of a camera with orientation q."""
-    name = "view_rotation"
-    require_function(view_rotation, name)
-    for q in random_unit_quaternions(seed, 5):
-        given = as_array(call(view_rotation, name, q), name, (3, 3))
+def _view_inputs(seed):
+    return [(q,) for q in random_unit_quaternions(seed, 5)]
+
+
+def _view_judge(answers):
+    for (q,), result in answers:
+        context = f"q = {shown(q, 3)}"
+        if isinstance(result, (list, tuple, np.ndarray)) and np.shape(result) == (4, 4):
+            raise Hint(f"`view_rotation(q)` must give the 3x3 rotation part, not the 4x4 view "
+                       f"matrix ({context})")
+        given = numbers(result, (3, 3), f"`view_rotation(q)` for {context}")
         m = quatlib.to_matrix(q)
-        mistakes = [(m, "that is the camera's orientation; the view matrix is its inverse, "
-                        "the transpose to_matrix(q).T")]
-        diagnose(given, m.T, mistakes, f"q = {np.round(q, 3)}")
+        mistakes = [(m, "that is the camera's orientation itself; the view matrix undoes it: "
+                        "the inverse of a rotation matrix"),
+                    (-m.T, "the inverse of a rotation matrix has no minus sign"),
+                    (-m, "the inverse of a rotation matrix is not its negative")]
+        diagnose(given, m.T, mistakes, context)
 
 
-def q2(average, seed=0):
-    """average(qs) -> the average orientation of quaternions (n, 4) given with any signs."""
-    name = "average"
-    require_function(average, name)
-    forbid(average, name, "quatlib.mean")
+q1 = function_check("view_rotation", _view_inputs, _view_judge)
+
+
+def _average_inputs(seed):
     rng = np.random.default_rng(seed)
     centre = quatlib.normalize(rng.normal(size=4))
+    cases = []
     for _ in range(3):
         qs = quatlib.multiply(quatlib.from_rotation_vector(0.3 * rng.normal(size=(12, 3))), centre)
         signed = qs * rng.choice([-1.0, 1.0], size=(12, 1))
         signed[0] = qs[0]
         signed[1] = -qs[1]                                  # at least one of each sign
-        given = as_array(call(average, name, signed), name, (4,))
-        expected = quatlib.mean(signed)
-        if same_rotation(given, expected, atol=1e-8):
+        cases.append((signed,))
+    return cases
+
+
+def _average_judge(answers):
+    for (qs,), result in answers:
+        what = "`average(qs)` for 12 quaternions with mixed signs"
+        given = numbers(result, (4,), what)
+        expected = quatlib.mean(qs)
+        if close_rotation(given, expected, 1e-8):
             continue
-        naive = quatlib.normalize(signed.mean(axis=0))
-        if same_rotation(given, naive, atol=1e-8):
-            raise AssertionError("the component average fails when some quaternions come as -q: "
-                                 "use the eigenvector of the largest eigenvalue of sum q q^T")
+        values, vectors = np.linalg.eigh(qs.T @ qs)
+        mistakes = [
+            (quatlib.normalize(qs.mean(axis=0)), "the component average fails when some "
+                                                 "quaternions come as -q: use the eigenvector of "
+                                                 "the largest eigenvalue of M = Σ q qᵀ"),
+            (vectors[-1], "that is a row of the eigenvector matrix: np.linalg.eigh returns the "
+                          "eigenvectors as its columns, vectors[:, k]"),
+            (vectors[:, 0], "that is the eigenvector of the smallest eigenvalue: np.linalg.eigh "
+                            "sorts them in increasing order"),
+            (vectors[0], "that is a row of the eigenvector matrix: np.linalg.eigh returns the "
+                         "eigenvectors as its columns, vectors[:, k]"),
+        ]
+        for wrong, message in mistakes:
+            if close_rotation(given, wrong, 1e-8):
+                raise Hint(message)
         if not np.isclose(np.linalg.norm(given), 1, atol=1e-8):
-            raise AssertionError(f"your result is not unit (|q| = {np.linalg.norm(given):.4g}): "
-                                 f"normalise")
-        raise AssertionError("not the average orientation: build M = sum of q_i q_i^T and take "
-                             "the eigenvector of its largest eigenvalue (np.linalg.eigh)")
+            if close_rotation(given / np.linalg.norm(given), expected, 1e-8):
+                raise Hint(f"your result is not unit (|q| = {np.linalg.norm(given):.4g}): the "
+                           f"eigenvector is unit; return it as it is")
+            raise Hint(f"your result is not unit (|q| = {np.linalg.norm(given):.4g})")
+        if quatlib.angle_between(given, expected) < 0.05:
+            raise Hint("close, but not Markley's average: a component average after aligning "
+                       "signs is only an approximation; take the eigenvector of the largest "
+                       "eigenvalue of M = Σ q qᵀ")
+        raise Hint("not the average orientation: build M = Σ q_i q_iᵀ (4x4, qs.T @ qs) and take "
+                   "the eigenvector of its largest eigenvalue (np.linalg.eigh)")
 
 
-def q3(angle_degrees):
-    """Predict the arcball turn, in degrees, for a drag between points 60 degrees apart."""
-    require_answer(angle_degrees, "angle_q3")
-    given = as_array(angle_degrees, "angle_q3", ())
-    mistakes = [(60, "q = <v0 . v1, v0 x v1> has w = cos 60: its rotation angle is twice 60"),
-                (30, "the arcball doubles the angle between the points, it does not halve it")]
-    v0, v1 = np.array([1.0, 0, 0]), np.array([np.cos(np.pi / 3), np.sin(np.pi / 3), 0])
-    q = np.concatenate([[v0 @ v1], np.cross(v0, v1)])
-    diagnose(given, np.degrees(quatlib.to_axis_angle(q)[1]), mistakes, "points 60 degrees apart")
+q2 = function_check("average", _average_inputs, _average_judge,
+                    forbid=("quatlib.mean", "quatlib.averaging"))
+
+
+def _arcball_judge(angle):
+    given = number(angle, "`angle_q3`")
+    if abs(given - 120) < 1e-6:
+        return
+    hints = [(60, "the arcball's q = <v0 . v1, v0 x v1> has w = cos 60°, and w = cos(θ/2) for a "
+                  "rotation by θ: which θ is that?"),
+             (30, "the arcball turns the object by more than the angle between the points, not "
+                  "less (w = cos(θ/2))"),
+             (240, "that is more than 180 degrees; the turn of q = <v0 . v1, v0 x v1> is at most "
+                   "180 for points less than 90 degrees apart"),
+             (np.radians(120), "give the angle in degrees"),
+             (np.radians(60), "give the angle in degrees, and recall w = cos(θ/2)"),
+             (180, "that is a half turn; the turn depends on how far apart the points are")]
+    for wrong, message in hints:
+        if abs(given - wrong) < 1e-3:
+            raise Hint(message)
+    raise Hint(f"{given:g} is not it: the arcball's quaternion is q = <v0 . v1, v0 x v1> "
+               f"(lesson 11, arcball); its rotation angle follows from w = cos(θ/2)")
+
+
+q3 = value_check("angle_q3", _arcball_judge)
