@@ -121,6 +121,8 @@ def _bind_imports_and_aliases(statements, scope, import_module):
                     scope.bound[sub.targets[0].id] = value
                 elif isinstance(sub.value, ast.Lambda):
                     scope.bound[sub.targets[0].id] = sub.value
+                else:
+                    scope.bound[sub.targets[0].id] = None       # something else: not an alias
 
 
 def _safe_import(name):
@@ -131,6 +133,7 @@ def _uses(function_node, scope, forbidden, visit_function, seen):
     """Forbidden dotted names that the code of `function_node` loads."""
     local = _Scope(lambda name: None, parent=scope)
     body = function_node.body if isinstance(function_node.body, list) else [function_node.body]
+    local.bound.update(dict.fromkeys(_local_names(function_node)))   # they shadow the globals
     _bind_imports_and_aliases(body, local, _safe_import)
     found = []
     for node in ast.walk(function_node):
@@ -149,6 +152,23 @@ def _uses(function_node, scope, forbidden, visit_function, seen):
                 seen.add(id(value))
                 found += visit_function(value, forbidden, seen)
     return found
+
+
+def _local_names(function_node):
+    """Parameters and names assigned anywhere in the function (Python makes them local)."""
+    arguments = function_node.args
+    names = {a.arg for a in [*arguments.posonlyargs, *arguments.args, *arguments.kwonlyargs]}
+    names |= {a.arg for a in (arguments.vararg, arguments.kwarg) if a is not None}
+    body = function_node.body if isinstance(function_node.body, list) else [function_node.body]
+    declared_global = {name for node in ast.walk(function_node) if isinstance(node, (ast.Global, ast.Nonlocal))
+                       for name in node.names}
+    for statement in body:
+        for node in ast.walk(statement):
+            if isinstance(node, ast.Name) and isinstance(node.ctx, (ast.Store, ast.Del)):
+                names.add(node.id)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                names.add(node.name)
+    return names - declared_global
 
 
 def _function_node(source, name=None):
@@ -234,8 +254,10 @@ def uses_in_notebook(cells, name, forbidden):
                 if isinstance(node.value, ast.Lambda):
                     definitions[node.targets[0].id] = node.value
                     scope.bound[node.targets[0].id] = node.value
-                elif node.targets[0].id in definitions and _value_of(node.value, scope) is not None:
+                elif _value_of(node.value, scope) is not None:
                     definitions[node.targets[0].id] = _value_of(node.value, scope)
+                else:
+                    definitions.pop(node.targets[0].id, None)
     target = definitions.get(name)
     if target is None:
         return None

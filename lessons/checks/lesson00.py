@@ -11,7 +11,7 @@ from ..feedback import Hint, check_choice, close, diagnose, function_check, numb
 def _axis_angle_inputs(seed):
     rng = np.random.default_rng(seed)
     axes = rng.normal(size=(6, 3)) * rng.uniform(0.3, 3, size=(6, 1))
-    degrees = np.concatenate([rng.uniform(-170, 170, 4), [180.0, 0.0]])
+    degrees = np.concatenate([rng.uniform(-170, 170, 3), [rng.uniform(200, 340), 180.0, 0.0]])
     return list(zip(axes, degrees))
 
 
@@ -33,6 +33,13 @@ def _axis_angle_judge(answers):
              "halved: cos(θ/2), a sin(θ/2)"),
             (np.concatenate([[np.cos(half)], axis * np.sin(half)]),
              "the axis must be a unit vector: divide it by its length first (np.linalg.norm)"),
+            (np.concatenate([[np.cos(half)], axis / (axis @ axis) * np.sin(half)]),
+             "divide the axis by its length |a| (np.linalg.norm), not by |a|²"),
+            (np.concatenate([[np.cos(np.radians(degrees // 2))], unit * np.sin(np.radians(degrees // 2))]),
+             "degrees // 2 is integer (floor) division: halve with / 2"),
+            (np.concatenate([[abs(np.cos(half))], unit * np.sin(half) * np.sign(np.cos(half))]),
+             "that is the quaternion with w >= 0, -q here: the same rotation, but the formula's "
+             "quaternion has w = cos(θ/2), which is negative for turns beyond 180 degrees"),
             (np.concatenate([unit * np.sin(half), [np.cos(half)]]),
              "quatlib's order is scalar first: [w, x, y, z], with w = cos(θ/2) first"),
             (np.concatenate([[np.sin(half)], unit * np.cos(half)]),
@@ -63,9 +70,14 @@ def _turned_judge(turned):
                             "stay put"),
                 ([-1, 0, 0], "that is a half turn (180 degrees), not a quarter turn"),
                 ([0, 0, 1], "a turn about z keeps the z component: (1, 0, 0) stays in the xy-plane"),
-                ([0, 0, -1], "a turn about z keeps the z component: (1, 0, 0) stays in the xy-plane")]
+                ([0, 0, -1], "a turn about z keeps the z component: (1, 0, 0) stays in the xy-plane"),
+                ([np.sqrt(0.5), np.sqrt(0.5), 0], "that is a turn by 45 degrees: the vector turns "
+                                                  "by the whole angle; only the quaternion holds "
+                                                  "the half angle"),
+                ([np.cos(90), np.sin(90), 0], "that is a turn by 90 radians: the question's 90 is "
+                                              "in degrees")]
     diagnose(given, quatlib.rotate(quatlib.from_axis_angle([0, 0, 1], np.pi / 2), [1, 0, 0]),
-             mistakes, "+90 degrees about z applied to (1, 0, 0)", atol=1e-6, reveal=False)
+             mistakes, "+90 degrees about z applied to (1, 0, 0)", atol=1e-3, reveal=False)
 
 
 q2 = value_check("turned", _turned_judge)

@@ -12,8 +12,14 @@ def _angle_inputs(seed):
     qs = list(random_unit_quaternions(seed, 5))
     rng = np.random.default_rng(seed + 100)
     axis = rng.normal(size=3)
-    qs += [quatlib.from_axis_angle(axis, np.pi), quatlib.from_axis_angle(axis, 1e-4)]
-    return [(quatlib.to_matrix(q),) for q in qs]
+    qs += [quatlib.from_axis_angle(axis, 1e-4)]
+    matrices = [quatlib.to_matrix(q) for q in qs]
+    for angle in (np.pi, 0.0):          # a half turn and the identity, rounded past [-1, 1]
+        axes = rng.normal(size=(200, 3))
+        candidates = quatlib.to_matrix(quatlib.from_axis_angle(axes, angle))
+        outside = [m for m in candidates if abs((np.trace(m) - 1) / 2) > 1]
+        matrices.append(outside[0] if outside else candidates[0])
+    return [(m,) for m in matrices]
 
 
 def _angle_judge(answers):
@@ -23,8 +29,9 @@ def _angle_judge(answers):
         context = f"a rotation by {np.degrees(expected):.4g} degrees"
         if not isinstance(result, float) and result is not None and np.shape(result) == (3, 3):
             raise Hint(f"`rotation_angle(R)` must give one number, the angle, not a matrix ({context})")
-        nan = ("np.arccos is defined on [-1, 1] only, and at 180 degrees rounding can put "
-               "(tr R - 1) / 2 just below -1: clip it first (np.clip)") if expected > 3.1 else None
+        nan = ("np.arccos is defined on [-1, 1] only, and near 0 and 180 degrees rounding can put "
+               "(tr R - 1) / 2 just outside: clip it first (np.clip)") \
+            if abs((trace - 1) / 2) > 1 - 1e-9 else None
         given = number(result, f"`rotation_angle(R)` for {context}", nan_hint=nan)
         with np.errstate(all="ignore"):
             mistakes = [
@@ -41,7 +48,11 @@ def _angle_judge(answers):
                                                                 "diagonal only (np.trace), not of "
                                                                 "all nine entries"),
                 ((trace - 1) / 2, "that is cos θ: take np.arccos of it"),
+                (np.arccos(np.clip((trace + 1) / 2, -1, 1)), "tr R = 1 + 2 cos θ: subtract 1 from "
+                                                              "the trace, do not add it"),
             ]
+        mistakes = [(wrong, message) for wrong, message in mistakes
+                    if not np.isclose(wrong, 0) and not np.isclose(wrong, np.pi)]   # clipped: no clue
         diagnose(given, expected, mistakes, context, atol=1e-7)
 
 

@@ -37,6 +37,9 @@ def _product_judge(answers):
             (np.concatenate([[-v @ v2], s * v2 + s2 * v + cross]),
              "the scalar part is s s' - v . v': the product of the scalars is missing"),
             (p * q, "multiplying component by component is not the quaternion product"),
+            (np.concatenate([[p[0] * q[0] - p[:3] @ q[:3]], p[0] * q[:3] + q[0] * p[:3]
+                             + np.cross(p[:3], q[:3])]),
+             "the vector part of [w, x, y, z] is p[1:], after the scalar p[0] (not p[:3])"),
         ]
         diagnose(given, quatlib.multiply(p, q), mistakes, f"p = {shown(p, 3)}, q = {shown(q, 3)}")
 
@@ -73,7 +76,7 @@ def _inverse_judge(answers):
 
 
 q2 = function_check("quaternion_inverse", _inverse_inputs, _inverse_judge,
-                    forbid=("quatlib.inverse", "quatlib.Quaternion"))
+                    forbid=("quatlib.inverse",))
 
 
 def _square_judge(square):

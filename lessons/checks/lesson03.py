@@ -44,12 +44,14 @@ def _rotate_judge(answers):
              "the result's vector is the last three components [1:], not the first three"),
             (quatlib.rotate(quatlib.multiply(q, q), v), "that rotates twice: the sandwich uses "
                                                         "q once on each side"),
+            ((q * _pure(v) * conj)[1:], "`*` and np.multiply multiply component by component; the "
+                                        "quaternion product is quatlib.multiply"),
         ]
         diagnose(given, quatlib.rotate(q, v), mistakes, context)
 
 
 q1 = function_check("rotate_vector", _rotate_inputs, _rotate_judge,
-                    forbid=("quatlib.rotate", "quatlib.to_matrix", "quatlib.Quaternion"))
+                    forbid=("quatlib.rotate", "quatlib.to_matrix"))
 
 
 def _roll_then_yaw_judge(value):
@@ -58,6 +60,11 @@ def _roll_then_yaw_judge(value):
     yaw = quatlib.from_axis_angle([0, 0, 1], np.pi / 2)
     if close_rotation(given, quatlib.multiply(yaw, roll), 1e-9):
         return
+    if close(given, yaw * roll, 1e-6) or close(given, roll * yaw, 1e-6):
+        raise Hint("`*` multiplies numpy arrays component by component; the product of "
+                   "quaternions is quatlib.multiply")
+    if close(given, yaw + roll, 1e-6) or close(given, quatlib.normalize(yaw + roll), 1e-6):
+        raise Hint("composing rotations multiplies their quaternions; adding them does not")
     if not np.isclose(np.linalg.norm(given), 1, atol=1e-6):
         raise Hint(f"`roll_then_yaw` is not a unit quaternion (|q| = {np.linalg.norm(given):.4g}): "
                    f"the product of two unit quaternions is unit; keep both factors as given")
@@ -135,9 +142,12 @@ def _axis_angle_judge(answers):
                        f"the axis is v / |v| of the quaternion with w >= 0")
         if close(axis, q[1:], 1e-7) or close(axis, -q[1:], 1e-7):
             raise Hint(f"the axis must be a unit vector: divide v by |v| (= sin(θ/2)) ({context})")
+        length = np.linalg.norm(axis)
+        if length > 0 and not np.isclose(length, 1) and close(axis / length, true_axis, 1e-7):
+            raise Hint(f"the axis points the right way but has length {length:.4g}: divide v by "
+                       f"|v| = sin(θ/2) (not by sin θ) so that it is a unit vector ({context})")
         diagnose(axis, true_axis, [], f"the axis for {context}")
 
 
 q3 = function_check("axis_and_angle", _axis_angle_inputs, _axis_angle_judge,
-                    forbid=("quatlib.to_axis_angle", "quatlib.to_rotation_vector",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.to_axis_angle", "quatlib.to_rotation_vector"))

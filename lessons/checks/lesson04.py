@@ -21,21 +21,34 @@ def _halved_off_diagonal(q):
                      [x * z - w * y, y * z + w * x, 1 - (x * x + y * y)]])
 
 
+def _off_diagonal_halved(q):
+    m = quatlib.to_matrix(q)
+    return np.diag(np.diag(m)) + (m - np.diag(np.diag(m))) / 2
+
+
 def _to_matrix_judge(answers):
     for (q,), result in answers:
         context = f"q = {shown(q, 3)}"
         given = numbers(result, (3, 3), f"`quaternion_to_matrix(q)` for {context}")
         expected = quatlib.to_matrix(q)
-        w = q[0]
         mistakes = [
             (expected.T, "this is the transpose (the row-vector matrix, the one printed on the "
                          "slides): it turns column vectors the other way; swap the signs of the "
                          "w terms off the diagonal"),
             (_halved_off_diagonal(q), "every entry has a factor 2: 1 - 2(y² + z²), 2(xy - wz), ..."),
             (expected - np.eye(3), "the diagonal entries are 1 - 2(y² + z²), ...: the 1 is missing"),
-            (quatlib.to_matrix(np.array([w, *(-q[1:])])), "that is M(q⁻¹) = Mᵀ, the inverse "
-                                                          "rotation: use q itself"),
+            (_off_diagonal_halved(q), "the off-diagonal entries have a factor 2 too: 2(xy - wz), "
+                                      "2(xz + wy), ..."),
+            (quatlib.to_matrix(np.roll(q, 1)), "q is [w, x, y, z], scalar first: w = q[0]"),
+            (expected - np.diag(np.diag(expected)) + np.diag(2 - np.diag(expected)),
+             "the diagonal entries are 1 - 2(y² + z²), ...: a minus, not a plus"),
         ]
+        if not np.allclose(given @ given.T, np.eye(3), atol=1e-6):
+            for wrong, message in mistakes:
+                if np.allclose(given, wrong, atol=1e-9):
+                    raise Hint(f"{message} ({context})")
+            raise Hint(f"your matrix is not a rotation (M Mᵀ is not I) for {context}: check the "
+                       f"factors 2 and the signs of the entries (lesson 04, 'Quaternion to matrix')")
         if np.allclose(given @ given.T, np.eye(3), atol=1e-9) and np.isclose(np.linalg.det(given), -1):
             raise Hint(f"your matrix has determinant -1: a reflection, not a rotation; a sign of "
                        f"one entry is off ({context})")
@@ -43,13 +56,16 @@ def _to_matrix_judge(answers):
 
 
 q1 = function_check("quaternion_to_matrix", _to_matrix_inputs, _to_matrix_judge,
-                    forbid=("quatlib.to_matrix", "quatlib.rotate", "quatlib.Quaternion"))
+                    forbid=("quatlib.to_matrix", "quatlib.rotate"))
 
 
 def _from_matrix_inputs(seed):
     rng = np.random.default_rng(seed)
     axes = rng.normal(size=(8, 3))
     angles = np.concatenate([rng.uniform(0.1, 3.0, 4), np.pi - np.array([1e-9, 0, 1e-5, 0])])
+    near_axes = np.eye(3) + 0.2 * rng.normal(size=(3, 3))      # x, y, z each the largest once
+    axes = np.concatenate([axes, near_axes])
+    angles = np.concatenate([angles, [np.pi, np.pi, np.pi - 1e-7]])
     return [(quatlib.to_matrix(quatlib.from_axis_angle(a, t)),) for a, t in zip(axes, angles)]
 
 
@@ -59,7 +75,7 @@ def _from_matrix_judge(answers):
         q = quatlib.from_matrix(M)
         angle = quatlib.to_axis_angle(q)[1]
         context = f"a rotation by {np.degrees(angle):.6f} degrees"
-        near = angle > np.pi - 1e-3
+        near = angle > np.pi - 0.6
         if isinstance(result, Raised) and result.type_name in ("ZeroDivisionError",
                                                                "FloatingPointError"):
             raise Hint(f"{result.type_name} for {context}: near 180 degrees w is about 0; compute "
@@ -89,8 +105,7 @@ def _from_matrix_judge(answers):
 
 
 q2 = function_check("matrix_to_quaternion", _from_matrix_inputs, _from_matrix_judge,
-                    forbid=("quatlib.from_matrix", "quatlib.from_matrix_naive",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.from_matrix", "quatlib.from_matrix_naive"))
 
 
 def _slides_judge(choice):

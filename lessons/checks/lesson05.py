@@ -14,7 +14,9 @@ def _between_inputs(seed):
     negative = [(p, q) for p, q in pairs if p @ q < 0]
     if not negative:                                  # make sure one pair has p . q < 0
         pairs[0] = (pairs[0][0], -pairs[0][1])
-    pairs += [(qs[0], qs[0].copy()), (qs[1], -qs[1])]  # the same orientation, both signs
+    candidates = random_unit_quaternions(seed + 100, 200)
+    above = [q for q in candidates if q @ q > 1] or [candidates[0]]
+    pairs += [(above[0], above[0].copy()), (above[0], -above[0])]   # same orientation, both signs
     return pairs
 
 
@@ -38,12 +40,14 @@ def _between_judge(answers):
                                            "without |p . q| it is the long way round"),
             (4 * np.arccos(abs(c)), "2 arccos|p . q| is already the 3D angle: no second doubling"),
             (abs(c), "that is |p . q| itself, a cosine: the angle comes from np.arccos"),
+            (np.pi - expected, "no π - ... correction is needed: q and -q are the same rotation, "
+                               "so 2 arccos|p . q| is the angle for either sign"),
         ]
         diagnose(given, expected, mistakes, context, atol=1e-7)
 
 
 q1 = function_check("rotation_angle_between", _between_inputs, _between_judge,
-                    forbid=("quatlib.angle_between", "quatlib.Quaternion"))
+                    forbid=("quatlib.angle_between",))
 
 
 def _predict_judge(angle):

@@ -7,8 +7,7 @@ import quatlib
 from ..feedback import Hint, diagnose, function_check, number, numbers, \
     random_unit_quaternions, value_check
 
-NOT_FROM_THE_LIBRARY = ("quatlib.interpolation", "quatlib.power", "quatlib.splines",
-                        "quatlib.Quaternion")
+NOT_FROM_THE_LIBRARY = ("quatlib.slerp", "quatlib.nlerp", "quatlib.interpolate", "quatlib.power")
 
 
 def _pairs(seed):
@@ -17,6 +16,7 @@ def _pairs(seed):
     a = qs[0]
     pairs.append((a, -quatlib.normalize(a + 0.3 * qs[1])))      # a . b < 0
     pairs.append((a, a.copy()))                                  # equal keys: theta = 0
+    pairs.append((a, quatlib.normalize(a + 0.02 * qs[2])))       # close, but not equal
     return pairs
 
 
@@ -41,10 +41,14 @@ def _slerp_judge(answers):
         expected = quatlib.slerp(a, b, t)
         near = b if d >= 0 else -b
         theta = np.arccos(np.clip(abs(d), -1, 1))
+        negated = ("that is minus the right result: you negated a instead of b. Negate b when "
+                   "a . b < 0, so that the curve starts at a itself (at t = 0 it must return a)"
+                   if d < 0 else "that is minus the right result: the sign matters here; slerp's "
+                   "result follows from a and b (do not flip it to w >= 0)")
         mistakes = [
-            (-expected, "that is minus the right result: you negated a instead of b. Negate b "
-                        "when a . b < 0, so that the curve starts at a itself (at t = 0 it must "
-                        "return a)"),
+            (a, "that is a itself, but b is not equal to a here: return a only when θ is 0 (or "
+                "tiny, below about 1e-9), and use the formula otherwise"),
+            (-expected, negated),
             (quatlib.slerp(a, b, t, shortest=False), "a . b < 0: replace b by -b first, or slerp "
                                                      "walks the long way round"),
             (quatlib.slerp(near, a, t), "the weight sin((1 - t)θ) belongs to a and sin(tθ) to b "
@@ -76,9 +80,12 @@ def _nlerp_judge(answers):
         near = b if d >= 0 else -b
         expected = quatlib.nlerp(a, b, t)
         chord = (1 - t) * a + t * near
+        negated = ("that is minus the right result: you negated a instead of b; negate b when "
+                   "a . b < 0, so that the result at t = 0 is a itself" if d < 0 else
+                   "that is minus the right result: the sign matters here; nlerp's result follows "
+                   "from a and b (do not flip it to w >= 0)")
         mistakes = [
-            (-expected, "that is minus the right result: you negated a instead of b; negate b "
-                        "when a . b < 0, so that the result at t = 0 is a itself"),
+            (-expected, negated),
             (chord, "your result is not unit: divide it by its length (np.linalg.norm)"),
             (chord / (chord @ chord), "divide by the length |q|, not by |q|²"),
             (quatlib.nlerp(a, b, t, shortest=False), "a . b < 0: take -b first, or the airplane "
@@ -87,6 +94,10 @@ def _nlerp_judge(answers):
                                   "normalise the result"),
             (quatlib.slerp(a, b, t), "that is slerp; the snippet is nlerp: fix it, keep the "
                                      "straight blend and normalise it"),
+            (_nlerp(a, -near, t), "the condition is the wrong way round: take -b when a . b < 0 "
+                                  "(and keep b when a . b >= 0)"),
+            (_nlerp(near, a, t), "the weights are swapped: (1 - t) goes with a, t with b (at t = 0 "
+                                 "the result must be a)"),
         ]
         diagnose(given, expected, mistakes, context)
 

@@ -38,6 +38,14 @@ def _exp_judge(answers):
             (np.concatenate([[np.cos(length)], -unit * np.sin(length)]),
              "the vector part is +u sin|v|: that is exp(<0, -v>)"),
         ]
+        if expected[0] < 0:
+            mistakes.append((-expected, "exp gives one particular quaternion: for |v| > π/2 its "
+                                        "w = cos|v| is negative, and flipping it to w >= 0 gives "
+                                        "another (-q) than exp's"))
+        if length > np.pi:
+            mistakes.append((np.concatenate([[-1.0], 0 * v]), "do not clamp |v|: cos and sin "
+                                                              "are periodic, the formula works "
+                                                              "for any length"))
         if 0 < length < 1e-2:
             mistakes += [(np.array([1.0, 0, 0, 0]),
                           "for short v, exp(<0, v>) is close to <1 - |v|²/2, v>, not exactly the "
@@ -49,8 +57,7 @@ def _exp_judge(answers):
 
 
 q1 = function_check("pure_exp", _exp_inputs, _exp_judge,
-                    forbid=("quatlib.exp", "quatlib.from_rotation_vector", "quatlib.power",
-                            "quatlib.rotation_vectors", "quatlib.Quaternion"))
+                    forbid=("quatlib.exp", "quatlib.power", "quatlib.from_rotation_vector"))
 
 
 def _rotation_vector_inputs(seed):
@@ -80,13 +87,16 @@ def _rotation_vector_judge(answers):
             (np.degrees(angle) * axis, "the angle in the rotation vector is in radians"),
             (-expected, "the vector points the wrong way: log q's vector part points along the "
                         "axis of the quaternion with w >= 0"),
+            (2 * quatlib.log(quatlib.canonical(q))[:3], "the vector part of [w, x, y, z] is [1:], "
+                                                        "not [:3]"),
+            (2 * raw_log * 0 + 2 * quatlib.log(q)[:3], "the vector part of [w, x, y, z] is [1:], "
+                                                       "not [:3]; and take w >= 0 first"),
         ]
         diagnose(given, expected, mistakes, context)
 
 
 q2 = function_check("rotation_vector", _rotation_vector_inputs, _rotation_vector_judge,
-                    forbid=("quatlib.to_rotation_vector", "quatlib.to_axis_angle",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.to_rotation_vector", "quatlib.to_axis_angle"))
 
 
 def _omega_judge(omega):

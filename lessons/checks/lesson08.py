@@ -49,13 +49,20 @@ def _control_judge(answers):
              "q_i⁻¹ goes on the left inside the logarithms: log(q_i⁻¹ q_i-1), not log(q_i-1 q_i⁻¹)"),
             (quatlib.multiply(q, quatlib.exp(-(to_prev - to_next) / 4)),
              "the two logarithms are added, not subtracted"),
+            (quatlib.multiply(q, quatlib.exp(-(quatlib.log(q_prev) + quatlib.log(q_next)) / 4)),
+             "the logarithms are of the relative rotations q_i⁻¹ q_i-1 and q_i⁻¹ q_i+1, not of "
+             "the keys themselves"),
         ]
         diagnose(given, expected, mistakes, context)
 
 
 q1 = function_check("squad_control", _control_inputs, _control_judge,
-                    forbid=("quatlib.squad_controls", "quatlib.interpolate", "quatlib.splines",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.squad_controls", "quatlib.splines"))
+
+
+def _nlerp(a, b, t):
+    q = (1 - t) * a + t * b
+    return q / np.linalg.norm(q)
 
 
 def _squad_inputs(seed):
@@ -87,14 +94,20 @@ def _squad_judge(answers):
             (variant(False, True, True), all_three),
             (variant(True, False, True), all_three),
             (variant(False, False, False, t), "the outer weight is 2t(1 - t), as in the snippet"),
+            (variant(False, False, False, t * (1 - t)), "the outer weight is 2t(1 - t), as in the "
+                                                         "snippet"),
+            (_nlerp(s(q0, q1_, t, shortest=False), s(a0, a1, t, shortest=False), 2 * t * (1 - t)),
+             "squad blends with slerp at every level; a normalised lerp (nlerp) moves at another "
+             "pace"),
+            (_nlerp(_nlerp(q0, q1_, t), _nlerp(a0, a1, t), 2 * t * (1 - t)),
+             "squad blends with slerp at every level; nlerp moves at another pace"),
         ]
         diagnose(given, expected, mistakes, context, atol=1e-9,
                  same=lambda a, b: close_rotation(a, b, 1e-9))
 
 
 q2 = function_check("fixed_squad", _squad_inputs, _squad_judge,
-                    forbid=("quatlib.squad", "quatlib.interpolate", "quatlib.splines",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.squad", "quatlib.interpolate"))
 
 
 def _smoothness_judge(choice):

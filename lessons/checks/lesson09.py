@@ -89,5 +89,4 @@ def _speed_judge_path(answers):
              atol=1e-9)
 
 
-q3 = function_check("angular_speed", _speed_inputs, _speed_judge_path,
-                    forbid=("quatlib.angular_velocity",))
+q3 = function_check("angular_speed", _speed_inputs, _speed_judge_path)

@@ -50,6 +50,9 @@ def _bezier_judge(answers):
             (quatlib.splines.bezier(c, 1 - t), "the curve runs backwards: slerp(a, b, t) starts "
                                                "at a, so at t = 0 the result must be c0"),
             (quatlib.slerp(quatlib.slerp(c0, c1, t, shortest=False),
+                           quatlib.slerp(c1, c2, t, shortest=False), t, shortest=False),
+             "De Casteljau on four controls has three levels: 3 slerps, then 2, then 1"),
+            (quatlib.slerp(quatlib.slerp(c0, c1, t, shortest=False),
                            quatlib.slerp(c2, c3, t, shortest=False), t, shortest=False),
              "each level slerps neighbours: c0-c1, c1-c2, c2-c3, then the neighbours of those, "
              "three levels in all"),
@@ -58,8 +61,7 @@ def _bezier_judge(answers):
 
 
 q1 = function_check("cubic_bezier", _bezier_inputs, _bezier_judge,
-                    forbid=("quatlib.splines", "quatlib.interpolate", "quatlib.squad",
-                            "quatlib.Quaternion"))
+                    forbid=("quatlib.splines",))
 
 
 def _tangent_inputs(seed):
@@ -86,11 +88,22 @@ def _tangent_judge(answers):
                                                                     "them by the durations"),
                     ((r_after - r_before) / total, "the tangent blends the two rates; it is not "
                                                    "their difference"),
-                    (r_before + r_after, "the two rates are blended (a weighted average), not added")]
+                    (r_before + r_after, "the two rates are blended (a weighted average), not added"),
+                    ((d_after * r_before + d_before * r_after) / 2, "divide the weighted sum by the "
+                                                                    "total duration d_before + "
+                                                                    "d_after, not by 2"),
+                    ((d_before * r_before + d_after * r_after) / 2, "the chord rates are already "
+                                                                    "per second: blend them "
+                                                                    "directly, weighted by the "
+                                                                    "other segment's duration"),
+                    (r_after, "the tangent blends both rates, the one before the key and the "
+                              "one after it"),
+                    (r_before, "the tangent blends both rates, the one before the key and the "
+                               "one after it")]
         diagnose(given, expected, mistakes, context)
 
 
-q2 = function_check("tangent", _tangent_inputs, _tangent_judge, forbid=("quatlib.splines",))
+q2 = function_check("tangent", _tangent_inputs, _tangent_judge)
 
 
 def _c2_judge(choice):

@@ -24,6 +24,8 @@ def _view_judge(answers):
                         "the inverse of a rotation matrix"),
                     (-m.T, "the inverse of a rotation matrix has no minus sign"),
                     (-m, "the inverse of a rotation matrix is not its negative")]
+        with np.errstate(all="ignore"):
+            mistakes.append((1 / m, "1 / M component by component is not the inverse matrix"))
         diagnose(given, m.T, mistakes, context)
 
 
