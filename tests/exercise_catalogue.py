@@ -558,6 +558,13 @@ def axis_and_angle(q):
     angle = 2 * np.arccos(q[0])
     return q[1:] / np.sin(angle), angle
 ''')
+E(L, Q, "right", "arccos of |w| with the axis from the sign of w, returned as a list (added by the author of the checks: the reviewer's third right answer called a function the final prompt forbids)", '''
+def axis_and_angle(q):
+    q = np.asarray(q, dtype=float)
+    sign = 1.0 if q[0] >= 0 else -1.0
+    v = sign * q[1:]
+    return [v / np.linalg.norm(v), 2 * np.arccos(min(abs(q[0]), 1.0))]
+''')
 E(L, Q, "right", "flip then arctan2 of |v| and w, list", '''
 def axis_and_angle(q):
     q = quatlib.canonical(q)

@@ -1,8 +1,9 @@
-"""The exercises: instructor sources pass their checks, student versions are blank, contain no
-solution, are up to date, and a folder of submissions grades into the expected CSV."""
+"""The exercises' files: every lesson has its exercises, the student versions are blank, hold no
+solution, are up to date, the hidden tests use other inputs than the public ones, and the
+points that `make grade` uses are those of the notebooks. (The answers themselves are tried in
+a live kernel in test_exercise_catalogue.py, and graded in the sandbox in test_grading.py.)"""
 
 import csv
-import inspect
 import json
 import re
 import subprocess
@@ -21,33 +22,6 @@ SOURCES = sorted((ROOT / "exercises" / "instructor").glob("*_exercises.ipynb"))
 STUDENT = sorted((ROOT / "exercises").glob("[0-9][0-9]_*/*_exercises.ipynb"))
 
 
-def cells_of(notebook):
-    """(program cells, test cells) of an instructor notebook: code outside/inside TESTS blocks."""
-    program, tests, in_tests = [], [], False
-    for cell in nbformat.read(notebook, as_version=4).cells:
-        marker = cell.source.strip().upper()
-        if cell.cell_type == "raw":
-            in_tests = marker.startswith("# BEGIN TESTS") or (in_tests and not marker.startswith("# END TESTS"))
-        elif cell.cell_type == "code":
-            (tests if in_tests else program).append(cell.source)
-    return program, tests
-
-
-def run(cells):
-    namespace = {}
-    for source in cells:
-        exec(compile(source, "<exercise cell>", "exec"), namespace)
-    return namespace
-
-
-def call_test(source, namespace):
-    """Define the test function in `source` and call it with arguments from `namespace`."""
-    defined = {}
-    exec(compile(source, "<test cell>", "exec"), defined)
-    (test,) = [f for name, f in defined.items() if name.startswith("test_") and callable(f)]
-    test(*(namespace.get(name) for name in inspect.signature(test).parameters))
-
-
 def questions(notebook):
     return [c.source for c in nbformat.read(notebook, as_version=4).cells
             if c.cell_type == "raw" and c.source.strip().upper().startswith("# BEGIN QUESTION")]
@@ -61,20 +35,15 @@ def test_every_lesson_has_its_exercises():
         assert len(questions(source)) >= 3, source.name
 
 
-@pytest.mark.parametrize("source", SOURCES, ids=[p.stem for p in SOURCES])
-def test_instructor_solutions_pass_every_check(source):
-    program, tests = cells_of(source)
-    namespace = run(program)
-    assert tests
-    for test in tests:
-        call_test(test, namespace)          # public and hidden tests: raise if a check fails
-
-
 def student_namespace(notebook):
-    """Run a student notebook's own cells (not otter's init and check cells)."""
-    cells = [c.source for c in nbformat.read(notebook, as_version=4).cells
-             if c.cell_type == "code" and "grader" not in c.source]
-    return run(cells)
+    """Run a student notebook's own cells (not the first cell, which makes the grader, and not
+    the check cells)."""
+    namespace = {}
+    exec("import numpy as np\nimport quatlib", namespace)
+    for cell in nbformat.read(notebook, as_version=4).cells:
+        if cell.cell_type == "code" and "grader" not in cell.source:
+            exec(compile(cell.source, "<exercise cell>", "exec"), namespace)
+    return namespace
 
 
 @pytest.mark.parametrize("notebook", STUDENT, ids=[p.stem for p in STUDENT])
@@ -115,26 +84,24 @@ def test_committed_student_versions_are_up_to_date():
     assert result.returncode == 0, result.stderr
 
 
-def test_grading_a_folder_of_submissions(tmp_path, monkeypatch):
-    source = ROOT / "exercises" / "instructor" / "02_exercises.ipynb"
-    build_exercises.build([source], tmp_path / "exercises", tmp_path / "build")
-    monkeypatch.setattr(grade_exercises, "BUILD", tmp_path / "build")
-    solved = nbformat.read(tmp_path / "build" / "02_exercises" / "autograder" / "02_exercises.ipynb", 4)
-    blank = nbformat.read(tmp_path / "exercises" / "02_quaternion_algebra" / "02_exercises.ipynb", 4)
-    wrong = nbformat.read(tmp_path / "build" / "02_exercises" / "autograder" / "02_exercises.ipynb", 4)
-    for cell in wrong.cells:
-        if cell.source.startswith("def hamilton_product"):      # a typical mistake: q p
-            cell.source = ("def hamilton_product(p, q):\n    s, v, s2, v2 = p[0], p[1:], q[0], q[1:]\n"
-                           "    return np.concatenate([[s * s2 - v @ v2], s * v2 + s2 * v - np.cross(v, v2)])\n")
-    submissions = tmp_path / "submissions"
-    for student, notebook in (("ada", solved), ("bob", blank), ("cy", wrong)):
-        (submissions / student).mkdir(parents=True)
-        nbformat.write(notebook, submissions / student / "02_exercises.ipynb")
-    grade_exercises.grade(submissions, tmp_path / "grades.csv")
-    with open(tmp_path / "grades.csv") as handle:
-        rows = {(r["student"], r["question"]): (float(r["score"]), float(r["possible"]))
-                for r in csv.DictReader(handle)}
-    assert rows[("ada", "total")] == (5.0, 5.0)
-    assert rows[("bob", "total")] == (0.0, 5.0)
-    assert rows[("cy", "q1")] == (0.0, 2.0) and rows[("cy", "q2")] == (2.0, 2.0)
-    assert rows[("cy", "total")] == (3.0, 5.0)
+@pytest.mark.parametrize("source", SOURCES, ids=[p.stem for p in SOURCES])
+def test_hidden_tests_use_other_inputs_than_the_public_ones(source):
+    from lessons.feedback import HIDDEN_SEEDS
+    from lessons.plain import to_plain
+
+    for name, points, check in grade_exercises.questions_of(source.stem):
+        assert points > 0
+        if check.kind != "function":
+            continue
+        seen = [json.dumps(to_plain([list(args) for args in check.inputs(seed)]))
+                for seed in (0, *HIDDEN_SEEDS)]
+        assert len(set(seen)) == len(seen), f"{source.stem} {name}: a seed repeats the inputs"
+        notebook = nbformat.read(source, as_version=4)
+        hidden = [c.source for c in notebook.cells if c.cell_type == "code"
+                  and "hidden: true" in c.source and f".{name}(" in c.source]
+        assert [f"seed={seed}" in h for h, seed in zip(hidden, HIDDEN_SEEDS)] == [True] * len(HIDDEN_SEEDS)
+
+
+def test_graded_output_is_ignored_by_git():
+    for path in ("submissions/ada/02_exercises.ipynb", "submissions/grades.csv", "grades.csv"):
+        assert subprocess.run(["git", "check-ignore", "-q", path], cwd=ROOT).returncode == 0, path

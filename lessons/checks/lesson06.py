@@ -26,7 +26,8 @@ def _slerp_inputs(seed):
 
 def _nlerp(a, b, t):
     q = (1 - t) * a + t * b
-    return q / np.linalg.norm(q)
+    with np.errstate(all="ignore"):            # a mistake's value may be 0 / 0: it matches nothing
+        return q / np.linalg.norm(q)
 
 
 def _slerp_judge(answers):
