@@ -60,10 +60,11 @@ exercises: $(STAMP)
 	$(BIN)/python scripts/build_exercises.py
 
 # Grade handed-in exercise notebooks: make grade SUBMISSIONS=folder (one subfolder per student).
+# Each notebook runs in a bubblewrap sandbox (`apt-get install bubblewrap`); GRADE_ARGS passes
+# options such as --wall-seconds 300 (see `python scripts/grade_exercises.py --help`).
 grade: $(STAMP)
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS=folder"; exit 2; }
-	$(BIN)/python scripts/build_exercises.py
-	$(BIN)/python scripts/grade_exercises.py $(SUBMISSIONS)
+	$(BIN)/python scripts/grade_exercises.py $(SUBMISSIONS) $(GRADE_ARGS)
 
 # The widgets and the movie in a real JupyterLab, in headless Chromium (needs /usr/bin/chromium:
 # `apt-get install chromium` on Debian/Ubuntu).

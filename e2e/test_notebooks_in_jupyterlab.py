@@ -286,3 +286,4 @@ def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab)
     right = wait_for_output(check, "passed")
     page.close()
     assert "ji = -k" in wrong and "failed" not in right
+    assert wrong.strip().startswith("q3: not yet.") and right.strip().startswith("q3: right.")

@@ -161,7 +161,8 @@ def test_every_job_runs_the_makefile_not_a_copy_of_its_steps():
             continue
         lines = [line for line in run_lines(job) if line and "apt-get" not in line
                  and not line.startswith("set -o")
-                 and line != 'git config --global --add safe.directory "$GITHUB_WORKSPACE"']
+                 and line != 'git config --global --add safe.directory "$GITHUB_WORKSPACE"'
+                 and line != "sudo sysctl -w kernel.apparmor_restrict_unprivileged_userns=0"]
         assert lines, (workflow, name)
         for line in lines:
             command = re.match(r"make (\w[\w-]*)", line)

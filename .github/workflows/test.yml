@@ -33,10 +33,12 @@ jobs:
           python-version: ${{ matrix.python-version }}
           cache: pip
           cache-dependency-path: pyproject.toml
-      - name: System packages for off-screen rendering (apt.txt)
+      - name: System packages for off-screen rendering and the grading sandbox (apt.txt)
         run: |
           sudo apt-get update -qq
-          sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri
+          sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri bubblewrap
+      - name: Let bubblewrap create its namespaces (Ubuntu 24.04 restricts them through AppArmor)
+        run: sudo sysctl -w kernel.apparmor_restrict_unprivileged_userns=0
       - name: make test
         run: |
           set -o pipefail
@@ -74,7 +76,7 @@ jobs:
       - name: System packages for off-screen rendering and the browser
         run: |
           apt-get update -qq
-          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri chromium
+          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri bubblewrap chromium
       - name: make e2e
         # a real JupyterLab in a real browser: one retry, as in .ci/run
         run: make e2e PYTHON=python || make e2e PYTHON=python
