@@ -125,7 +125,7 @@ def inputs_for_student(inputs):
     return [plain.from_plain(plain.to_plain(tuple(args))) for args in inputs]
 
 
-def call_plain(function, args, timer=None):
+def call_plain(function, args):
     """Call the student's function on `args`; its result or its exception as plain data."""
     try:
         result = function(*args)
