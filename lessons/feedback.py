@@ -18,14 +18,17 @@ judged from the notebook's code. Hints never print the right answer of a predict
 question, and every exception of the student's code becomes a sentence, never a traceback.
 """
 
-import inspect
 import ast
+import contextlib
+import inspect
+import io
 import textwrap
+import warnings
 
 import numpy as np
 
 from . import plain
-from .plain import Function, Missing, Raised, Unsupported
+from .plain import ChangedInput, Function, Missing, Raised, Unsupported
 from .rules import uses_in_function
 
 HIDDEN_SEEDS = (1, 2)       # the seeds of the hidden tests; the public tests use seed 0
@@ -33,6 +36,11 @@ HIDDEN_SEEDS = (1, 2)       # the seeds of the hidden tests; the public tests us
 
 class Hint(AssertionError):
     """A message for the student: what is wrong and, where it is a known mistake, why."""
+
+    def __init__(self, message):
+        if message.endswith(("'", '"')):        # otter strips quotes from the ends of a message
+            message += "."
+        super().__init__(message)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -63,7 +71,8 @@ class Check:
             answer = plain.to_plain(value) if value is not None else {"t": "none"}
             return {"answer": answer, "results": []}
         call = call or call_plain
-        results = [call(value, args) for args in inputs_for_student(self.inputs(seed))]
+        with quiet():                               # the student's prints and warnings
+            results = [call(value, args) for args in inputs_for_student(self.inputs(seed))]
         return {"answer": {"t": "function", "blank": is_blank(value)}, "results": results}
 
     # step 2: the grader's side -----------------------------------------------------------
@@ -72,11 +81,12 @@ class Check:
         answer = plain.from_plain(record["answer"])
         if self.kind == "value":
             if isinstance(answer, Missing):
-                raise Hint(f"`{self.answer}` is not defined: run the cell where you set it "
-                           f"(keep its name)")
+                raise Hint(f"`{self.answer}` is not defined: run the cell where you set it (keep "
+                           f"its name, and check that the cell runs without an error)")
             if answer is None or answer is Ellipsis:
                 raise Hint(f"not answered yet: set `{self.answer}` where the `...` is, run "
-                           f"that cell, then run this check again")
+                           f"that cell (check that it runs without an error), then run this "
+                           f"check again")
             self.judge(answer)
             return
         if isinstance(answer, Missing):
@@ -125,13 +135,28 @@ def inputs_for_student(inputs):
     return [plain.from_plain(plain.to_plain(tuple(args))) for args in inputs]
 
 
+@contextlib.contextmanager
+def quiet():
+    """While the student's function runs for a check: its prints and warnings go nowhere, so
+    the check's output starts with the hint."""
+    with contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings(), \
+            np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        yield
+
+
 def call_plain(function, args):
-    """Call the student's function on `args`; its result or its exception as plain data."""
+    """Call the student's function on `args`; its result or its exception as plain data, or
+    a note that it changed one of its inputs in place."""
+    before = [plain.to_plain(a) for a in args]
     try:
         result = function(*args)
     except Exception as error:                      # the student's code, any error
         return plain.raised(error)
     try:
+        changed = [i for i, (a, b) in enumerate(zip(args, before)) if plain.to_plain(a) != b]
+        if changed:
+            return {"t": "changed_input", "index": changed[0]}
         return plain.to_plain(result)
     except Exception as error:                      # a value whose conversion raises
         return plain.raised(error)
@@ -217,8 +242,12 @@ def numbers(value, shape, what, raised_hint=None, nan_hint=None):
     """
     if isinstance(value, Raised):
         extra = raised_hint(value) if raised_hint else None
-        raise Hint(f"{what} raised {value.type_name}: {value.message}"
+        raise Hint(f"{what} raised {value.type_name}: {value.message.rstrip('.')}"
                    + (f". {extra}" if extra else ". Run it yourself on that input to see where"))
+    if isinstance(value, ChangedInput):
+        raise Hint(f"{what} changed its input (argument {value.index + 1}) in place, for example "
+                   f"with `q[1:] *= -1` or `b *= -1`: the caller's array changes too. Work on a "
+                   f"copy (q = np.array(q, dtype=float)) or build a new array")
     if (tuple(shape) == (4,) and isinstance(value, (list, tuple)) and len(value) == 2
             and _numeric(value[1]) is not None and np.shape(_numeric(value[1])) == (3,)):
         raise Hint(f"{what} gave two things, a scalar and a vector: put them into one array of "
@@ -245,11 +274,14 @@ def numbers(value, shape, what, raised_hint=None, nan_hint=None):
 
 
 def number(value, what, raised_hint=None, nan_hint=None):
-    """The student's value as one float (a number, a 0-d array, or a 1-element list)."""
-    array = _numeric(value)
-    if array is not None and array.size == 1 and array.ndim <= 1:
-        array = array.reshape(())
-    return float(numbers(array if array is not None else value, (), what, raised_hint, nan_hint))
+    """The student's value as one float (a number, a numpy scalar or a 0-d array)."""
+    if isinstance(value, (list, tuple)) and len(value) == 1:
+        raise Hint(f"{what} must be one number, not a {type(value).__name__} holding it: drop "
+                   f"the brackets")
+    if isinstance(value, np.ndarray) and value.shape == (1,):
+        raise Hint(f"{what} must be one number, not an array of shape (1,): take its element, "
+                   f"for example with float(...) or x[0]")
+    return float(numbers(value, (), what, raised_hint, nan_hint))
 
 
 def close(a, b, atol):

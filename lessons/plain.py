@@ -46,6 +46,16 @@ class Unsupported:
         return f"Unsupported({self.type_name})"
 
 
+class ChangedInput:
+    """The student's function changed one of its input arrays in place."""
+
+    def __init__(self, index):
+        self.index = index
+
+    def __repr__(self):
+        return f"ChangedInput({self.index})"
+
+
 class Function:
     """A function: only whether its body is still blank (`...`) crosses over."""
 
@@ -159,6 +169,11 @@ def from_plain(data, depth=0):
         return np.array([_float(x) for x in flat], dtype=float).reshape(shape)
     if kind == "function":
         return Function(bool(data.get("blank")))
+    if kind == "changed_input":
+        index = data.get("index")
+        if not isinstance(index, int) or isinstance(index, bool) or not 0 <= index < 100:
+            raise PlainDataError("changed_input without an argument index")
+        return ChangedInput(index)
     if kind == "raised":
         return Raised(_short(data.get("type", "Exception")), _short(data.get("message", "")))
     if kind == "unsupported":

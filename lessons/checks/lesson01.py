@@ -9,10 +9,10 @@ from ..feedback import Hint, check_choice, diagnose, function_check, number, \
 
 
 def _angle_inputs(seed):
-    qs = list(random_unit_quaternions(seed, 5))
     rng = np.random.default_rng(seed + 100)
     axis = rng.normal(size=3)
-    qs += [quatlib.from_axis_angle(axis, 1e-4)]
+    qs = [quatlib.from_axis_angle(axis, np.radians(rng.uniform(95, 115)))]  # no mistake clips here
+    qs += list(random_unit_quaternions(seed, 5)) + [quatlib.from_axis_angle(axis, 1e-4)]
     matrices = [quatlib.to_matrix(q) for q in qs]
     for angle in (np.pi, 0.0):          # a half turn and the identity, rounded past [-1, 1]
         axes = rng.normal(size=(200, 3))

@@ -37,6 +37,11 @@ def _product_judge(answers):
             (np.concatenate([[-v @ v2], s * v2 + s2 * v + cross]),
              "the scalar part is s s' - v . v': the product of the scalars is missing"),
             (p * q, "multiplying component by component is not the quaternion product"),
+            (np.concatenate([[s * s2 - v @ v2], s * v + s2 * v2 + cross]),
+             "in the vector part each scalar multiplies the *other* vector: s v' + s' v"),
+            (np.roll(quatlib.multiply(p, q), -1), "the result must be scalar first: [w, x, y, z]"),
+            (quatlib.conjugate(quatlib.multiply(p, q)), "that is the conjugate of p q: check the "
+                                                        "signs of the vector part"),
             (np.concatenate([[p[0] * q[0] - p[:3] @ q[:3]], p[0] * q[:3] + q[0] * p[:3]
                              + np.cross(p[:3], q[:3])]),
              "the vector part of [w, x, y, z] is p[1:], after the scalar p[0] (not p[:3])"),
@@ -68,6 +73,7 @@ def _inverse_judge(answers):
             (-q / n2, "negate the vector part only; the scalar part keeps its sign"),
             (-conjugate / n2, "negate the vector part only; the scalar part keeps its sign"),
             (conjugate * n2, "divide the conjugate by |q|², do not multiply by it"),
+            (conjugate / (q[1:] @ q[1:]), "|q|² = w² + x² + y² + z² includes the scalar part"),
         ]
         with np.errstate(all="ignore"):
             mistakes.append((1 / q, "1/q component by component is not the inverse: q⁻¹ is the "
@@ -88,6 +94,7 @@ def _square_judge(square):
                 ([2, 0, 0, 0], "i² = j² = -1 (Hamilton's table), so the squares add up to a negative"),
                 ([2, 0, 0, 2], "i² = j² = -1, and ij + ji cancel (ij = k, ji = -k)"),
                 ([0, 0, 0, 2], "the squares i² and j² are not 0: each is -1"),
+                ([0, 0, 0, -2], "the squares i² and j² are not 0, and the cross terms ij + ji cancel"),
                 ([0, 0, 0, 0], "the cross terms cancel, but the squares i² and j² do not: each is -1"),
                 ([0, 1, 1, 0], "that is i + j itself; square it: (i + j)(i + j) = i² + ij + ji + j²"),
                 ([-1, 0, 0, 0], "both squares count: i² and j² are -1 each"),

@@ -6,6 +6,7 @@ import quatlib
 
 from ..feedback import Hint, close, close_rotation, diagnose, function_check, number, numbers, \
     random_unit_quaternions, shown, value_check
+from ..plain import Raised
 
 
 def _pure(v):
@@ -84,6 +85,11 @@ def _roll_then_yaw_judge(value):
         (quatlib.multiply(roll, quatlib.conjugate(yaw)), "no inverse is needed: both turns are "
                                                          "by +90 degrees"),
         (yaw + roll, "composing rotations multiplies their quaternions; adding them does not"),
+        (quatlib.conjugate(quatlib.multiply(yaw, roll)), "that is the inverse of the rotation "
+                                                         "asked for: it undoes the two turns"),
+        (quatlib.multiply(quatlib.multiply(yaw, roll), quatlib.conjugate(yaw)),
+         "that is the roll conjugated by the yaw (a roll about another axis), not the two turns "
+         "one after the other: composition is a plain product of the two quaternions"),
     ]
     for wrong, message in hints:
         if close_rotation(given, wrong, 1e-6) or close_rotation(given, quatlib.normalize(wrong), 1e-6):
@@ -108,6 +114,8 @@ def _axis_angle_judge(answers):
     for (q,), result in answers:
         context = f"q = {shown(q, 3)}"
         what = f"`axis_and_angle(q)` for {context}"
+        if isinstance(result, Raised) or result is None:
+            numbers(result, (3,), what)                       # says what was raised, or "return"
         if isinstance(result, np.ndarray) and result.shape == (4,) or (
                 isinstance(result, (list, tuple)) and len(result) == 4):
             raise Hint(f"{what} gave 4 numbers; return two things, the axis and the angle: "

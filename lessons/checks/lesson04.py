@@ -63,9 +63,9 @@ def _from_matrix_inputs(seed):
     rng = np.random.default_rng(seed)
     axes = rng.normal(size=(8, 3))
     angles = np.concatenate([rng.uniform(0.1, 3.0, 4), np.pi - np.array([1e-9, 0, 1e-5, 0])])
-    near_axes = np.eye(3) + 0.2 * rng.normal(size=(3, 3))      # x, y, z each the largest once
-    axes = np.concatenate([axes, near_axes])
-    angles = np.concatenate([angles, [np.pi, np.pi, np.pi - 1e-7]])
+    half_turn_axes = np.concatenate([np.eye(3), np.eye(3) + 0.2 * rng.normal(size=(3, 3))])
+    axes = np.concatenate([axes, half_turn_axes])          # x, y, z each the largest component
+    angles = np.concatenate([angles, [np.pi] * 3, [np.pi - 1e-7] * 3])
     return [(quatlib.to_matrix(quatlib.from_axis_angle(a, t)),) for a, t in zip(axes, angles)]
 
 

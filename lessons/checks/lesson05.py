@@ -74,11 +74,13 @@ def _predict_judge(angle):
     for wrong, message in hints:
         if abs(given - wrong) < 0.1:
             raise Hint(message)
+    if abs(given - right) < 1:
+        raise Hint(f"{given:g} is close, but not within 0.1 degree: compute it more exactly")
     if given > 180:
         raise Hint(f"{given:g} degrees is more than 180: the shortest turn between two "
                    f"orientations is at most 180 degrees")
-    raise Hint(f"{given:g} is not it: the 3D angle between orientations is 2 arccos|p . q| "
-               f"(lesson 05, 'The half-angle claim')")
+    raise Hint(f"{given:g} is not it: reread how the 3D angle between two orientations follows "
+               f"from p . q (lesson 05, 'The half-angle claim')")
 
 
 q2 = value_check("angle_q2", _predict_judge)

@@ -15,7 +15,9 @@ def _pairs(seed):
     pairs = list(zip(qs[::2], qs[1::2]))
     a = qs[0]
     pairs.append((a, -quatlib.normalize(a + 0.3 * qs[1])))      # a . b < 0
-    pairs.append((a, a.copy()))                                  # equal keys: theta = 0
+    above = [q for q in random_unit_quaternions(seed + 100, 200) if q @ q > 1]
+    equal = above[0] if above else a
+    pairs.append((equal, equal.copy()))                          # equal keys: a . a rounds above 1
     pairs.append((a, quatlib.normalize(a + 0.02 * qs[2])))       # close, but not equal
     return pairs
 
@@ -120,6 +122,8 @@ def _length_judge(length):
                                  "another angle (the half-angle rule)"),
         (np.cos(np.radians(45)), "a and b are not 90 degrees apart in 4D: use a . b"),
         (np.cos(15), "15 in np.cos is in radians: convert degrees with np.radians"),
+        (np.cos(np.radians(7.5)), "one halving too many: which angle separates a and b in 4D, "
+                                  "and what is the midpoint's distance for that angle?"),
         (np.cos(30), "np.cos takes radians, and check which angle you need"),
     ]
     for wrong, message in hints:

@@ -38,6 +38,14 @@ def _exp_judge(answers):
             (np.concatenate([[np.cos(length)], -unit * np.sin(length)]),
              "the vector part is +u sin|v|: that is exp(<0, -v>)"),
         ]
+        if length == 0 and np.allclose(given, 0):
+            raise Hint("exp(<0, 0>) is the identity quaternion 1 = [1, 0, 0, 0], not 0 "
+                       "(cos 0 = 1)")
+        if length > np.pi:
+            reduced = length % np.pi
+            mistakes.append((np.concatenate([[np.cos(reduced)], unit * np.sin(reduced)]),
+                             "do not reduce |v|: cos and sin are periodic, and the formula works "
+                             "for any length as it is"))
         if expected[0] < 0:
             mistakes.append((-expected, "exp gives one particular quaternion: for |v| > π/2 its "
                                         "w = cos|v| is negative, and flipping it to w >= 0 gives "
@@ -114,7 +122,9 @@ def _omega_judge(omega):
                 ([0, 0, 4], "ω = 2 q' q⁻¹ already includes the factor 2 once"),
                 ([0, 0, np.degrees(2)], "give ω in rad/s, not degrees per second"),
                 ([2, 0, 0], "k is the z axis: (0, 0, 1)"),
-                ([0, 0, 0], "q(t) moves, so ω is not 0")]
+                ([0, 0, 0], "q(t) moves, so ω is not 0"),
+                ([0, 0, 2 * np.pi], "2π rad/s would be a full turn every second; how fast does "
+                                    "the rotation angle of exp(t k) grow?")]
     diagnose(given, expected, mistakes, "q(t) = exp(t k)", atol=1e-6, reveal=False)
 
 

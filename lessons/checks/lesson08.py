@@ -49,6 +49,14 @@ def _control_judge(answers):
              "q_i⁻¹ goes on the left inside the logarithms: log(q_i⁻¹ q_i-1), not log(q_i-1 q_i⁻¹)"),
             (quatlib.multiply(q, quatlib.exp(-(to_prev - to_next) / 4)),
              "the two logarithms are added, not subtracted"),
+            (quatlib.multiply(q, -(to_prev + to_next) / 4), "the exponent must go through exp: "
+                                                           "a_i = q_i exp(...)"),
+            (quatlib.multiply(q, quatlib.multiply(quatlib.exp(-to_prev / 4), quatlib.exp(-to_next / 4))),
+             "exp(A + B) is not exp(A) exp(B) for quaternions that do not commute: add the two "
+             "logarithms first, then take one exp"),
+            (quatlib.multiply(q, quatlib.multiply(quatlib.exp(-to_next / 4), quatlib.exp(-to_prev / 4))),
+             "exp(A + B) is not exp(B) exp(A) for quaternions that do not commute: add the two "
+             "logarithms first, then take one exp"),
             (quatlib.multiply(q, quatlib.exp(-(quatlib.log(q_prev) + quatlib.log(q_next)) / 4)),
              "the logarithms are of the relative rotations q_i⁻¹ q_i-1 and q_i⁻¹ q_i+1, not of "
              "the keys themselves"),
@@ -112,9 +120,9 @@ q2 = function_check("fixed_squad", _squad_inputs, _squad_judge,
 
 def _smoothness_judge(choice):
     check_choice(choice, "answer_q3", "b", {
-        "a": "that is piecewise slerp; squad's controls make the angular velocity continuous at "
-             "the keys",
-        "c": "squad's angular acceleration jumps at the keys (lesson 08 measured it)",
+        "a": "that describes piecewise slerp; what do squad's controls change at the keys? "
+             "(lesson 08)",
+        "c": "look again at lesson 08's measurement of squad's angular acceleration at the keys",
         "d": "squad passes through every key: the weight 2t(1 - t) is 0 at both ends of a segment",
     })
 

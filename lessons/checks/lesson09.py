@@ -32,8 +32,8 @@ q1 = value_check("speed_q1", _speed_judge)
 
 def _curves_judge(choice):
     check_choice(choice, "answer_q2", "a", {
-        "b": "nlerp's points are lerp's pushed out onto the sphere, which lands them on the same "
-             "great arc as slerp's; what differs? (lesson 09's speed plot)",
+        "b": "nlerp's points are lerp's points pushed out onto the sphere: where on the sphere do "
+             "they land? (lesson 09)",
         "c": "they do differ in something: look at lesson 09's speed plot",
         "d": "squad's curve bends towards its controls; nlerp stays on the arc between the keys",
     })
@@ -48,6 +48,8 @@ def _speed_inputs(seed):
     times = np.sort(rng.uniform(0, 3, 60))
     times = (times - times[0]) / (times[-1] - times[0]) * 3
     path = quatlib.interpolate(keys, times, "squad")
+    still = [q for q in quatlib.normalize(rng.normal(size=(200, 4))) if q @ q > 1]
+    path[20:24] = still[0] if still else path[20]      # a pause: equal samples, p . p rounds above 1
     path = path * rng.choice([-1.0, 1.0], size=(len(path), 1))      # signs that flip
     return [(path, times)]
 
@@ -59,7 +61,9 @@ def _speed_judge_path(answers):
     if isinstance(result, (list, tuple, np.ndarray)) and np.size(result) in (n - 1, n) and np.ndim(result) == 1:
         raise Hint(f"{what} gave {np.size(result)} speeds; there is one per interior sample "
                    f"i = 1 .. n - 2, so n - 2 = {n - 2}")
-    given = numbers(result, (n - 2,), what)
+    nan = ("the path pauses for a few samples, where p . q is 1 up to rounding and can come out "
+           "a hair above 1, outside np.arccos's [-1, 1]: clip it first")
+    given = numbers(result, (n - 2,), what, nan_hint=nan)
     dots = np.clip(np.einsum("ij,ij->i", path[2:], path[:-2]), -1, 1)
     angles = 2 * np.arccos(np.abs(dots))
     span = times[2:] - times[:-2]

@@ -49,6 +49,8 @@ def _bezier_judge(answers):
             (casteljau(nl), "that is De Casteljau with nlerp; use slerp at each level"),
             (quatlib.splines.bezier(c, 1 - t), "the curve runs backwards: slerp(a, b, t) starts "
                                                "at a, so at t = 0 the result must be c0"),
+            (quatlib.slerp(c0, c3, t, shortest=False), "that is one slerp from c0 to c3: De "
+                                                       "Casteljau uses all four controls"),
             (quatlib.slerp(quatlib.slerp(c0, c1, t, shortest=False),
                            quatlib.slerp(c1, c2, t, shortest=False), t, shortest=False),
              "De Casteljau on four controls has three levels: 3 slerps, then 2, then 1"),
@@ -96,6 +98,8 @@ def _tangent_judge(answers):
                                                                     "per second: blend them "
                                                                     "directly, weighted by the "
                                                                     "other segment's duration"),
+                    ((d_after * r_before - d_before * r_after) / total, "the two weighted rates "
+                                                                        "are added, not subtracted"),
                     (r_after, "the tangent blends both rates, the one before the key and the "
                               "one after it"),
                     (r_before, "the tangent blends both rates, the one before the key and the "

@@ -63,6 +63,8 @@ def _average_judge(answers):
                             "sorts them in increasing order"),
             (vectors[0], "that is a row of the eigenvector matrix: np.linalg.eigh returns the "
                          "eigenvectors as its columns, vectors[:, k]"),
+            (values, "those are the eigenvalues; the average is the eigenvector of the largest"),
+            (values[::-1], "those are the eigenvalues; the average is the eigenvector of the largest"),
         ]
         for wrong, message in mistakes:
             if close_rotation(given, wrong, 1e-8):
@@ -88,8 +90,9 @@ def _arcball_judge(angle):
     given = number(angle, "`angle_q3`")
     if abs(given - 120) < 1e-6:
         return
-    hints = [(60, "the arcball's q = <v0 . v1, v0 x v1> has w = cos 60°, and w = cos(θ/2) for a "
-                  "rotation by θ: which θ is that?"),
+    hints = [(60, "the object does not turn by the angle between the points: how is the scalar "
+                  "part of the arcball's quaternion related to its rotation angle?"),
+             (-120, "give the size of the turn, a positive angle"),
              (30, "the arcball turns the object by more than the angle between the points, not "
                   "less (w = cos(θ/2))"),
              (240, "that is more than 180 degrees; the turn of q = <v0 . v1, v0 x v1> is at most "
