@@ -32,6 +32,7 @@ from .plain import ChangedInput, Function, Missing, Raised, Unsupported
 from .rules import uses_in_function
 
 HIDDEN_SEEDS = (1, 2)       # the seeds of the hidden tests; the public tests use seed 0
+CATCH_ALL = "no typical mistake recognised"     # how the message starts when no hint applies
 
 
 class Hint(AssertionError):
@@ -202,7 +203,7 @@ def describe(value):
     if isinstance(value, np.ndarray):
         return f"an array of shape {value.shape}"
     if isinstance(value, (list, tuple)):
-        return f"a {type(value).__name__} of {len(value)} items"
+        return f"a {type(value).__name__} of {len(value)} item{'s' if len(value) != 1 else ''}"
     return type(value).__name__
 
 
@@ -210,7 +211,9 @@ def shown(value, precision=4):
     """An input or result printed for a message."""
     if isinstance(value, (float, int, np.floating)):
         return f"{float(value):.{precision}g}"
-    return np.array2string(np.asarray(value, dtype=float), precision=precision, suppress_small=True)
+    array = np.asarray(value, dtype=float)
+    small = array.size > 0 and 0 < np.max(np.abs(array)) < 1e-2
+    return np.array2string(array, precision=precision, suppress_small=not small)
 
 
 def _numeric(value):
@@ -306,10 +309,14 @@ def diagnose(given, expected, mistakes, context, atol=1e-9, same=None, reveal=Tr
     for wrong, message in mistakes:
         if wrong is not None and np.shape(wrong) == np.shape(given) and same(given, wrong):
             raise Hint(f"{message} ({context})")
+    if np.shape(given) == np.shape(expected) and np.allclose(given, expected, atol=1e-4, rtol=0):
+        difference = float(np.max(np.abs(np.asarray(given, float) - np.asarray(expected, float))))
+        raise Hint(f"almost, but only to about {difference:.0e} for {context}: computing in "
+                   f"float32 (7 digits), a rounded constant, or an approximation?")
     if reveal:
-        raise Hint(f"not right yet for {context}: expected {shown(expected)}, got {shown(given)}")
-    raise Hint(f"not right yet ({context}): {shown(given)} is not it, and it is not one of the "
-               f"typical mistakes either; reread the section the question names")
+        raise Hint(f"{CATCH_ALL} for {context}: expected {shown(expected)}, got {shown(given)}")
+    raise Hint(f"{CATCH_ALL} ({context}): {shown(given)} is not it; reread the section the "
+               f"question names")
 
 
 def check_choice(choice, name, correct, why_not):

@@ -114,6 +114,13 @@ def to_plain(value, depth=0):
                 "v": [_finite_or_name(float(x)) for x in flat]}
     if callable(value):
         return {"t": "function", "blank": False}
+    if hasattr(value, "__array__") and depth < MAX_DEPTH:     # quatlib.Quaternion and the like
+        try:
+            array = np.asarray(value)
+        except Exception:
+            array = None
+        if isinstance(array, np.ndarray) and array.dtype.kind in "biuf":
+            return to_plain(array, depth + 1)
     return {"t": "unsupported", "type": type(value).__name__}
 
 

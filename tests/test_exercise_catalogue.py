@@ -16,7 +16,7 @@ from exercise_catalogue import CATALOGUE
 from exercise_kernel import reference_answers, run_answers
 
 LESSONS = [f"{n:02d}" for n in range(12)]
-CATCH_ALL = ("not right yet",)
+from lessons.feedback import CATCH_ALL
 BY_LESSON = collections.defaultdict(list)
 for entry in CATALOGUE:
     BY_LESSON[entry["lesson"]].append(entry)
@@ -83,7 +83,7 @@ def test_catalogue_answers_get_their_verdict(verdicts, lesson):
 
 def test_at_most_a_tenth_of_the_wrong_answers_get_the_catch_all(verdicts):
     wrong = [(e, v) for lesson in LESSONS for e, v in verdicts[lesson][2] if e["verdict"] == "wrong"]
-    catch_all = [e for e, v in wrong if (v["hint"] or "").startswith(CATCH_ALL)]
+    catch_all = [e for e, v in wrong if CATCH_ALL in (v["hint"] or next(h for h in v["hidden"] if h))]
     assert len(wrong) >= 6 * 36
     assert len(catch_all) <= 0.10 * len(wrong), [(e["lesson"], e["question"], e["mistake"])
                                                  for e in catch_all]

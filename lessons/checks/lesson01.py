@@ -67,9 +67,9 @@ def _roll_judge(roll):
         return
     wrapped = (given + 180) % 360 - 180
     if np.isclose(wrapped, 30):
-        raise Hint("at pitch +90 the orientation depends only on yaw - roll (lesson 01, 'Euler "
-                   "angles and gimbal lock'): with yaw 0, which roll keeps yaw - roll as it was "
-                   "for (30, 90, 0)? Mind the sign")
+        raise Hint("at pitch +90 yaw and roll turn about the same axis, so only one combination "
+                   "of the two matters (lesson 01, 'Euler angles and gimbal lock'): work out "
+                   "which, sign included")
     if abs(given) < 2 * np.pi and not np.isclose(given, 0) and \
             quatlib.angle_between(quatlib.from_euler("ZYX", np.radians([0, 90, np.degrees(given)])),
                                   target) < 1e-6:

@@ -95,7 +95,8 @@ def _square_judge(square):
                 ([2, 0, 0, 2], "i² = j² = -1, and ij + ji cancel (ij = k, ji = -k)"),
                 ([0, 0, 0, 2], "the squares i² and j² are not 0: each is -1"),
                 ([0, 0, 0, -2], "the squares i² and j² are not 0, and the cross terms ij + ji cancel"),
-                ([0, 0, 0, 0], "the cross terms cancel, but the squares i² and j² do not: each is -1"),
+                ([0, 0, 0, 0], "the cross terms cancel, but the squares do not vanish: look up i² "
+                               "and j² in Hamilton's table"),
                 ([0, 1, 1, 0], "that is i + j itself; square it: (i + j)(i + j) = i² + ij + ji + j²"),
                 ([-1, 0, 0, 0], "both squares count: i² and j² are -1 each"),
                 ([1, 0, 0, 0], "i² = j² = -1, and both squares count")]

@@ -64,8 +64,8 @@ def _from_matrix_inputs(seed):
     axes = rng.normal(size=(8, 3))
     angles = np.concatenate([rng.uniform(0.1, 3.0, 4), np.pi - np.array([1e-9, 0, 1e-5, 0])])
     half_turn_axes = np.concatenate([np.eye(3), np.eye(3) + 0.2 * rng.normal(size=(3, 3))])
-    axes = np.concatenate([axes, half_turn_axes])          # x, y, z each the largest component
-    angles = np.concatenate([angles, [np.pi] * 3, [np.pi - 1e-7] * 3])
+    axes = np.concatenate([axes, half_turn_axes, rng.normal(size=(2, 3))])   # x, y, z largest
+    angles = np.concatenate([angles, [np.pi] * 3, [np.pi - 1e-7] * 3, [0.0, 1e-6]])   # and w
     return [(quatlib.to_matrix(quatlib.from_axis_angle(a, t)),) for a, t in zip(axes, angles)]
 
 
@@ -74,7 +74,7 @@ def _from_matrix_judge(answers):
     for index, ((M,), result) in enumerate(answers):
         q = quatlib.from_matrix(M)
         angle = quatlib.to_axis_angle(q)[1]
-        context = f"a rotation by {np.degrees(angle):.6f} degrees"
+        context = f"a rotation by {np.degrees(angle):.7g} degrees"
         near = angle > np.pi - 0.6
         if isinstance(result, Raised) and result.type_name in ("ZeroDivisionError",
                                                                "FloatingPointError"):
@@ -110,8 +110,8 @@ q2 = function_check("matrix_to_quaternion", _from_matrix_inputs, _from_matrix_ju
 
 def _slides_judge(choice):
     check_choice(choice, "answer_q3", "b", {
-        "a": "the slides' matrix is the transpose of M(q); the transpose of a rotation matrix is "
-             "its inverse (lesson 04, 'A mismatch on the slides')",
+        "a": "the slides' matrix is the transpose of M(q): what does transposing do to a "
+             "rotation matrix? (lesson 04, 'A mismatch on the slides')",
         "c": "transposing does not change how far a matrix turns, only which way",
         "d": "the transpose of a rotation matrix is orthonormal with determinant 1: a rotation",
     })

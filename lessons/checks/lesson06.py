@@ -19,6 +19,7 @@ def _pairs(seed):
     equal = above[0] if above else a
     pairs.append((equal, equal.copy()))                          # equal keys: a . a rounds above 1
     pairs.append((a, quatlib.normalize(a + 0.02 * qs[2])))       # close, but not equal
+    pairs.append((a, quatlib.slerp(a, qs[3], 0.003 / np.arccos(min(abs(a @ qs[3]), 1)))))  # 0.003 apart
     return pairs
 
 
@@ -97,8 +98,8 @@ def _nlerp_judge(answers):
                                   "normalise the result"),
             (quatlib.slerp(a, b, t), "that is slerp; the snippet is nlerp: fix it, keep the "
                                      "straight blend and normalise it"),
-            (_nlerp(a, -near, t), "the condition is the wrong way round: take -b when a . b < 0 "
-                                  "(and keep b when a . b >= 0)"),
+            (_nlerp(a, -near, t), "b is flipped here although a . b >= 0: flip b exactly when "
+                                  "the 4D dot product a . b is negative"),
             (_nlerp(near, a, t), "the weights are swapped: (1 - t) goes with a, t with b (at t = 0 "
                                  "the result must be a)"),
         ]
@@ -129,8 +130,8 @@ def _length_judge(length):
     for wrong, message in hints:
         if abs(given - wrong) < 1e-4:
             raise Hint(message)
-    raise Hint(f"{given:.4f} is not it: the midpoint of the chord between two unit vectors an angle "
-               f"φ apart is at distance cos(φ/2) from the centre; which φ separates a and b in 4D?")
+    raise Hint(f"{given:.4f} is not it: reread lesson 06 on lerp's midpoint (how far from the "
+               f"centre is the midpoint of the chord between a and b?)")
 
 
 q3 = value_check("length_q3", _length_judge)

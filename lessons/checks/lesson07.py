@@ -87,7 +87,8 @@ def _rotation_vector_judge(answers):
         axis, angle = quatlib.to_axis_angle(q)
         mistakes = [
             (expected / 2, "that is the vector part of log q, half the rotation vector: "
-                           "multiply by 2"),
+                           "multiply it by 2 (outside the log: log(2q) has the same vector part "
+                           "as log q)"),
             (2 * raw_log, "q and -q are the same rotation: take w >= 0 first, or the angle "
                           "exceeds π (the vector comes out longer than π)"),
             (raw_log, "that is log q for the sign as given: double it, and take w >= 0 first"),
@@ -114,8 +115,9 @@ def _omega_judge(omega):
     times = np.linspace(0, 1, 11)
     path = quatlib.exp(np.outer(times, [0, 0, 0, 1]))
     expected = quatlib.angular_velocity(path, times)[5]
-    mistakes = [([0, 0, 1], "the rotation angle of exp(t k) at time t is not t: a unit "
-                            "quaternion <cos(θ/2), a sin(θ/2)> turns by θ (lesson 07)"),
+    mistakes = [([0, 0, 1], "the rotation angle of exp(t k) at time t is not t: recall how the "
+                            "angle inside a unit quaternion relates to the angle it turns by "
+                            "(lesson 07)"),
                 ([0, 0, 0.5], "the half-angle rule goes the other way: the rotation angle is "
                               "larger than the exponent's length, not smaller"),
                 ([0, 0, -2], "exp(t k) turns about +z by a positive angle: check the sign"),

@@ -11,6 +11,7 @@ from ..feedback import check_choice, close_rotation, diagnose, function_check, n
 def _keys(seed, spread=0.8, n=5):
     rng = np.random.default_rng(seed)
     start = quatlib.normalize(rng.normal(size=4))
+    start = start if start[0] < 0 else -start          # w < 0: flipping to w >= 0 changes things
     steps = quatlib.from_rotation_vector(spread * rng.normal(size=(n - 1, 3)))
     keys = [start]
     for step in steps:
@@ -76,8 +77,20 @@ def _nlerp(a, b, t):
 def _squad_inputs(seed):
     keys = _keys(seed + 10, spread=1.6, n=6)
     controls = quatlib.squad_controls(keys)
-    return [(keys[k], keys[k + 1], controls[k], controls[k + 1], t)
-            for k in range(len(keys) - 1) for t in (0.2, 0.5, 0.8)]
+    segments = [(keys[k], keys[k + 1], controls[k], controls[k + 1]) for k in range(len(keys) - 1)]
+    segments += [tuple(-x for x in segments[1])]      # the same segment with every sign flipped
+    cases = [(*segment, t) for segment in segments for t in (0.2, 0.5, 0.8)]
+    for k in range(60):           # a point where the two inner slerps' w have opposite signs
+        more = _keys(seed * 100 + k + 50, spread=1.6, n=4)
+        more_controls = quatlib.squad_controls(more)
+        found = [(more[i], more[i + 1], more_controls[i], more_controls[i + 1], t)
+                 for i in range(3) for t in (0.3, 0.5, 0.7)
+                 if quatlib.slerp(more[i], more[i + 1], t, shortest=False)[0]
+                 * quatlib.slerp(more_controls[i], more_controls[i + 1], t, shortest=False)[0] < 0]
+        if found:
+            cases.append(found[0])
+            break
+    return cases
 
 
 def _squad_judge(answers):
@@ -102,6 +115,10 @@ def _squad_judge(answers):
             (variant(False, True, True), all_three),
             (variant(True, False, True), all_three),
             (variant(False, False, False, t), "the outer weight is 2t(1 - t), as in the snippet"),
+            (s(quatlib.canonical(s(q0, q1_, t, shortest=False)),
+               quatlib.canonical(s(a0, a1, t, shortest=False)), 2 * t * (1 - t), shortest=False),
+             "turning the inner results to w >= 0 (canonical) flips signs too: keep the signs "
+             "the slerps give"),
             (variant(False, False, False, t * (1 - t)), "the outer weight is 2t(1 - t), as in the "
                                                          "snippet"),
             (_nlerp(s(q0, q1_, t, shortest=False), s(a0, a1, t, shortest=False), 2 * t * (1 - t)),

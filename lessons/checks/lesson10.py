@@ -81,8 +81,9 @@ def _tangent_judge(answers):
                                                "durations: weight each rate by the *other* "
                                                "segment's duration"),
                     ((d_before * r_before + d_after * r_after) / total,
-                     "the weights are swapped: the rate before the key is weighted by the "
-                     "duration after it"),
+                     "that is the mean rate over both segments, (p+ - p-)/(t+ - t-), a tangent "
+                     "some texts use; lesson 10's tangent (the parabola's) weights each rate by "
+                     "the *other* segment's duration"),
                     (d_after * r_before + d_before * r_after, "divide the weighted sum by the "
                                                               "total duration d_before + d_after"),
                     ((r_before / d_before + r_after / d_after) / 2, "the chord rates are already "

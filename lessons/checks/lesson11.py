@@ -23,7 +23,11 @@ def _view_judge(answers):
         mistakes = [(m, "that is the camera's orientation itself; the view matrix undoes it: "
                         "the inverse of a rotation matrix"),
                     (-m.T, "the inverse of a rotation matrix has no minus sign"),
-                    (-m, "the inverse of a rotation matrix is not its negative")]
+                    (-m, "the inverse of a rotation matrix is not its negative"),
+                    (np.diag([1, 1, -1]) @ m.T, "no axis flip is needed: the view rotation is the "
+                                                "inverse of the camera's rotation, nothing more"),
+                    (m.T @ np.diag([1, 1, -1]), "no axis flip is needed: the view rotation is the "
+                                                "inverse of the camera's rotation, nothing more")]
         with np.errstate(all="ignore"):
             mistakes.append((1 / m, "1 / M component by component is not the inverse matrix"))
         diagnose(given, m.T, mistakes, context)
@@ -42,7 +46,14 @@ def _average_inputs(seed):
         signed[0] = qs[0]
         signed[1] = -qs[1]                                  # at least one of each sign
         cases.append((signed,))
-    return cases
+    plain_sets, unsorted = cases[:3], []
+    for k in range(40):                      # spread-out sets whose np.linalg.eig is not sorted
+        spread = random_unit_quaternions(seed * 1000 + k, 5) * rng.choice([-1.0, 1.0], size=(5, 1))
+        values = np.linalg.eig(spread.T @ spread)[0]
+        if np.argmax(values.real) != 0 and np.ptp(values.real) > 0.5 and \
+                np.sort(values.real)[-1] - np.sort(values.real)[-2] > 0.3:
+            unsorted.append((spread,))
+    return plain_sets + unsorted[:2]
 
 
 def _average_judge(answers):
@@ -53,7 +64,10 @@ def _average_judge(answers):
         if close_rotation(given, expected, 1e-8):
             continue
         values, vectors = np.linalg.eigh(qs.T @ qs)
+        unsorted = np.linalg.eig(qs.T @ qs)[1].real
         mistakes = [
+            (unsorted[:, 0], "np.linalg.eig does not sort its eigenvalues: take the column of the "
+                             "largest (np.argmax), or use np.linalg.eigh, which sorts them"),
             (quatlib.normalize(qs.mean(axis=0)), "the component average fails when some "
                                                  "quaternions come as -q: use the eigenvector of "
                                                  "the largest eigenvalue of M = Σ q qᵀ"),
@@ -90,11 +104,11 @@ def _arcball_judge(angle):
     given = number(angle, "`angle_q3`")
     if abs(given - 120) < 1e-6:
         return
-    hints = [(60, "the object does not turn by the angle between the points: how is the scalar "
-                  "part of the arcball's quaternion related to its rotation angle?"),
+    hints = [(60, "the object does not turn by the angle between the points: reread how the "
+                  "arcball's quaternion is built and what rotation angle a quaternion holds"),
              (-120, "give the size of the turn, a positive angle"),
              (30, "the arcball turns the object by more than the angle between the points, not "
-                  "less (w = cos(θ/2))"),
+                  "less"),
              (240, "that is more than 180 degrees; the turn of q = <v0 . v1, v0 x v1> is at most "
                    "180 for points less than 90 degrees apart"),
              (np.radians(120), "give the angle in degrees"),
@@ -103,8 +117,8 @@ def _arcball_judge(angle):
     for wrong, message in hints:
         if abs(given - wrong) < 1e-3:
             raise Hint(message)
-    raise Hint(f"{given:g} is not it: the arcball's quaternion is q = <v0 . v1, v0 x v1> "
-               f"(lesson 11, arcball); its rotation angle follows from w = cos(θ/2)")
+    raise Hint(f"{given:g} is not it: reread lesson 11's arcball, how its turn relates to the "
+               f"angle between the two points")
 
 
 q3 = value_check("angle_q3", _arcball_judge)
