@@ -271,8 +271,10 @@ def numbers(value, shape, what, raised_hint=None, nan_hint=None):
                        f"or a column?)")
         raise Hint(f"{what} must give {words} (shape {tuple(shape)}); got shape {array.shape}")
     if not np.all(np.isfinite(array)):
-        raise Hint(f"{what} gave NaN or infinity: {shown(array)}; "
-                   + (nan_hint or "a division by zero, or np.arccos of a number outside [-1, 1]?"))
+        if not np.any(np.isnan(array)):
+            raise Hint(f"{what} gave infinity: {shown(array)}; a division by zero?")
+        raise Hint(f"{what} gave NaN: {shown(array)}; "
+                   + (nan_hint or "a division of 0 by 0, or np.arccos of a number outside [-1, 1]?"))
     return array
 
 

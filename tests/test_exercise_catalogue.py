@@ -24,8 +24,9 @@ for entry in CATALOGUE:
 # What a hint must say for the catalogue's mistakes that have a name of their own.
 CATEGORY_HINTS = [
     (re.compile(r"forgot return|forgot `return`", re.I), "forget `return"),
-    (re.compile(r"\b(calls|through an alias|via alias|via import|module-level alias|forbidden)\b"
-                r"|uses quatlib \(numpy only\)|uses quatlib via", re.I), "without `"),
+    (re.compile(r"\bcalls quatlib\.|through an alias|via alias|via import|module-level alias"
+                r"|which the prompt forbids|uses quatlib \(numpy only\)|uses quatlib via", re.I),
+     "without `"),
     (re.compile(r"nested list|column instead|3x1 column|4x1 column", re.I), "shape"),
     (re.compile(r"exception inside", re.I), "raised"),
 ]
