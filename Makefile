@@ -12,7 +12,7 @@ ACTIONLINT := tools/actionlint/node_modules/actionlint/main.wasm
 # Students work on copies in $(LAB_DIR) (ignored by git); the committed lessons are never opened.
 LAB_DIR ?= my-lessons
 
-.PHONY: test lab fresh notebooks exercises grade bench e2e site site-check clean
+.PHONY: test lab fresh notebooks notebooks-check exercises grade bench e2e site site-check clean
 
 # (Re)build the environment when it is missing or older than pyproject.toml.
 $(STAMP): pyproject.toml
@@ -52,8 +52,13 @@ lab: $(STAMP)
 fresh:
 	$(PYTHON) scripts/student_copies.py fresh $(LESSON) --target $(LAB_DIR)
 
+# Re-executes every lesson in place; on an unchanged checkout no file changes (see the script).
 notebooks: $(STAMP)
 	$(BIN)/python scripts/execute_notebooks.py notebooks/*.ipynb
+
+# Re-executes copies of all lessons and fails if one is not byte-identical to its file.
+notebooks-check: $(STAMP)
+	$(BIN)/python scripts/execute_notebooks.py --check notebooks/*.ipynb
 
 # Student versions of the exercises (committed) and the autograders (build/) from exercises/instructor.
 exercises: $(STAMP)
