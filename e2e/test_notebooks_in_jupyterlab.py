@@ -202,7 +202,7 @@ def test_the_movie_plays_after_running(browser, lab):
             break
         time.sleep(0.5)
     page.close()
-    assert state["ready"] >= 2 and state["width"] == 960
+    assert state["ready"] >= 2 and state["width"] == 3 * flight.PANEL[0] <= flight.MAX_WIDTH
     assert abs(state["duration"] - flight.movie_seconds(97, fps=24)) < 0.1   # lesson 09's movie
 
 
@@ -223,21 +223,60 @@ def test_a_students_session_leaves_the_repository_alone(browser, lab):
     assert lesson_fingerprint() == before
 
 
-@pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
-def test_each_widget_fits_a_laptop_window_at_native_size(browser, lab, notebook):
-    """In a 1366 x 768 window with JupyterLab's default layout, each widget (controls and
-    picture) fits in the notebook's visible area, its pictures are not stretched, and no
-    slider label is cut off. Screenshots go to build/e2e-screens/laptop-*.png for a person to look at."""
+ALL_NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+MOVIE_NOTEBOOKS = {"07", "09", "10", "11"}
+
+#: Every picture, movie, formula and widget in the notebook, measured against the output area or
+#: rendered markdown that holds it, and that against the notebook's visible width.
+FIT = """() => {
+    const panel = document.querySelector('.jp-NotebookPanel-notebook');
+    const visible = panel.getBoundingClientRect();
+    const kinds = {img: 'img', video: 'video', 'mjx-container': 'math',
+                   'mjx-container > svg': 'math', 'mjx-container > mjx-math': 'math',
+                   '.jp-OutputArea-output > .jupyter-widgets': 'widget'};
+    const counts = {img: 0, video: 0, math: 0, widget: 0}, problems = [];
+    for (const [selector, kind] of Object.entries(kinds)) {
+        for (const el of panel.querySelectorAll(selector)) {
+            const box = el.getBoundingClientRect();
+            if (box.width === 0) continue;
+            counts[kind] += 1;
+            const holder = el.parentElement.closest('.jp-OutputArea-output, .jp-MarkdownOutput');
+            const room = holder.getBoundingClientRect();
+            const name = kind + ' ' + (el.getAttribute('src') || el.textContent || '').slice(0, 40);
+            if (box.left < room.left - 1 || box.right > room.right + 1)
+                problems.push(`${name}: ${Math.round(box.width)} px in ${Math.round(room.width)} px`);
+            if (room.right > visible.right + 1)
+                problems.push(`${name}: its output area ends at ${Math.round(room.right)} px, `
+                              + `the notebook at ${Math.round(visible.right)} px`);
+            if (kind === 'video' && box.width + 1 < Math.min(el.videoWidth, room.width) - 1)
+                problems.push(`${name}: shown ${Math.round(box.width)} px wide, room for more`);
+        }
+    }
+    return {counts, problems}; }"""
+
+
+@pytest.mark.parametrize("notebook", ALL_NOTEBOOKS)
+def test_everything_fits_a_laptop_window(browser, lab, notebook):
+    """In a 1366 x 768 window with JupyterLab's default layout, after Run All: every image,
+    movie, formula and widget is no wider than the output area (or markdown) that holds it,
+    and that area no wider than the notebook; each widget (controls and picture) fits the
+    visible area, its pictures are not stretched, and no slider label is cut off. Screenshots
+    of every widget and movie go to build/e2e-screens/laptop-*.png for a person to look at."""
     page = open_and_run_all(browser, lab, notebook, viewport=LAPTOP)
+    time.sleep(1)                                   # let MathJax and the movies lay out
     area = page.locator(".jp-NotebookPanel-notebook").first.bounding_box()
+    fit = page.evaluate(FIT)
     boxes = page.locator(".jp-OutputArea-output > .widget-vbox")
-    assert boxes.count() > 0
     for k in range(boxes.count()):
         box = boxes.nth(k)
         box.scroll_into_view_if_needed()
         size = box.bounding_box()
-        box.screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-{k}.png"))
+        box.screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-widget-{k}.png"))
         assert size["height"] <= area["height"] and size["width"] <= area["width"], (size, area)
+    videos = page.locator(".jp-OutputArea-output:has(video)")
+    for k in range(videos.count()):
+        videos.nth(k).scroll_into_view_if_needed()
+        videos.nth(k).screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-movie-{k}.png"))
     stretched = page.evaluate("""() => [...document.querySelectorAll('.jupyter-widgets img')]
         .filter(i => Math.abs(i.clientWidth - i.naturalWidth) > 1
                   || Math.abs(i.clientHeight - i.naturalHeight) > 1)
@@ -245,6 +284,11 @@ def test_each_widget_fits_a_laptop_window_at_native_size(browser, lab, notebook)
     cut = page.evaluate("""() => [...document.querySelectorAll('.widget-label')]
         .filter(l => l.scrollWidth > l.clientWidth + 1).map(l => l.textContent)""")
     page.close()
+    print(f"{notebook}: checked {fit['counts']}")
+    assert fit["counts"]["img"] > 0 and fit["counts"]["math"] > 0, fit["counts"]
+    assert (fit["counts"]["video"] > 0) == (notebook[:2] in MOVIE_NOTEBOOKS), fit["counts"]
+    assert (fit["counts"]["widget"] > 0) == (notebook in WIDGET_NOTEBOOKS), fit["counts"]
+    assert not fit["problems"], fit["problems"][:10]
     assert not stretched, f"widget pictures shown at another size than rendered: {stretched}"
     assert not cut, f"slider labels cut off: {cut}"
 

@@ -16,7 +16,9 @@ from . import scenes
 
 METHODS = ("nlerp", "slerp", "squad")
 COLORS = {"nlerp": "tab:orange", "slerp": "tab:blue", "squad": "tab:green"}
-PANEL = (320, 320)            # multiples of 16: no resizing by the video encoder
+PANEL = (288, 288)            # multiples of 16: no resizing by the video encoder; three panels
+                              # (864 px) fit JupyterLab's output area in a 1366 px wide window
+MAX_WIDTH = 900               # no movie is wider than this (pixels)
 NOSE = np.array([1.6, 0.0, 0.0])     # the trail runs at this point of the body x axis
 SPEED_STRIP_HEIGHT = 208      # pixels of the speed plot under the movie's panels
 HOLD_SECONDS = 0.75           # the movie rests this long on its first and last frames
@@ -161,6 +163,9 @@ def write_paths_movie(paths, s, path, marks=None, speeds=None, speed_times=None,
                   for name, q in paths.items()}
         speed_times = s
     marks = quatlib.identity((0,)) if marks is None else marks
+    if panel[0] * len(paths) > MAX_WIDTH:
+        raise ValueError(f"{len(paths)} panels of {panel[0]} px make a movie wider than "
+                         f"{MAX_WIDTH} px: pass a smaller panel")
     plotter, actors, clocks = new_flight_scene(marks, paths, panel)
     strip, cursor = speed_strip(speeds, speed_times, panel[0] * len(paths), key_times=key_times,
                                 title=strip_title, ylabel=strip_label, colors=colors)
@@ -176,6 +181,19 @@ def write_paths_movie(paths, s, path, marks=None, speeds=None, speed_times=None,
     writer.close()
     plotter.close()
     return os.path.getsize(path)
+
+
+def video(path):
+    """The movie at `path` embedded for a notebook: shown at its own width, and scaled down to
+    the width of the page (never cut off) where that is narrower."""
+    import imageio.v2 as imageio
+    from IPython.display import Video
+
+    reader = imageio.get_reader(str(path), format="ffmpeg")
+    width = reader.get_meta_data()["size"][0]
+    reader.close()
+    return Video(str(path), embed=True, width=width,
+                 html_attributes='controls loop autoplay muted style="max-width: 100%; height: auto"')
 
 
 def movie_seconds(n_frames, fps=24):

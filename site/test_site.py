@@ -182,14 +182,82 @@ def test_the_3d_view_turns_under_the_mouse(site, browser, lesson):
     assert not visit.outside, visit.outside[:5]
 
 
-def test_screenshots_at_laptop_and_phone_width(site, browser):
+#: Every picture, movie, formula and 3D view on the page against the block that holds it, and
+#: that block against the window. A display formula wider than its block must scroll sideways.
+FIT = """() => {
+    const window_width = document.documentElement.clientWidth;
+    // The page's text (not the side bars, which a phone keeps off screen until asked for).
+    const main = document.querySelector('article.bd-article') || document.querySelector('main');
+    const kinds = {img: 'img', video: 'video', 'mjx-container': 'math', iframe: 'view'};
+    const counts = {img: 0, video: 0, math: 0, view: 0}, problems = [];
+    // Blocks that may be narrower than what they hold because they scroll it sideways.
+    const scrolling = 'div.math, mjx-container, .pst-scrollable-table-container';
+    const scrolls = e => ['auto', 'scroll'].includes(getComputedStyle(e).overflowX);
+    const fits = (name, box, room) => {
+        if (box.left < room.left - 1 || box.right > room.right + 1)
+            problems.push(`${name}: ${Math.round(box.left)}-${Math.round(box.right)} px, `
+                          + `its block ${Math.round(room.left)}-${Math.round(room.right)} px`);
+        if (box.right > window_width + 1)
+            problems.push(`${name}: ends at ${Math.round(box.right)} px, the window at ${window_width}`);
+    };
+    for (const [selector, kind] of Object.entries(kinds)) {
+        for (const el of main.querySelectorAll(selector)) {
+            let box = el.getBoundingClientRect();
+            if (box.width === 0) continue;
+            counts[kind] += 1;
+            const name = kind + ' ' + (el.getAttribute('src') || el.textContent || '').slice(0, 40);
+            if (kind === 'video' && (box.width > el.videoWidth + 1 || !el.videoWidth))
+                problems.push(`${name}: shown ${Math.round(box.width)} px wide, `
+                              + `the movie is ${el.videoWidth} px`);
+            let inner = el;
+            if (kind === 'math') {                      // the formula as drawn, not its box
+                inner = el.querySelector('svg') || el;
+                box = inner.getBoundingClientRect();
+            }
+            // Where a scrolling block holds it, that block must fit; what it holds may not.
+            let scroller = null;                        // the outermost one
+            for (let e = inner; e && e !== main; e = e.parentElement)
+                if (e.matches(scrolling) && scrolls(e)) scroller = e;
+            const shown = scroller || inner;
+            const holder = shown.parentElement.closest('.cell_output, .output, p, li, td, dd, article, main');
+            fits(name, scroller ? scroller.getBoundingClientRect() : box, holder.getBoundingClientRect());
+        }
+    }
+    return {counts, problems, width: document.documentElement.scrollWidth}; }"""
+
+SCREENSHOT_PAGES = ("index", "lessons/06_lerp_nlerp_slerp", "lessons/09_animating_orientations",
+                    "lessons/10_rotation_splines", "lessons/04_quaternions_and_matrices")
+
+
+@pytest.mark.parametrize("name, viewport", [("laptop", {"width": 1366, "height": 768}),
+                                            ("phone", {"width": 390, "height": 844})])
+def test_everything_fits_laptop_and_phone(site, browser, name, viewport):
+    """On every page, every image, movie, formula and 3D view is no wider than the block that
+    holds it or the window (wide formulas scroll sideways), and no page is wider than the window.
+    Screenshots of a few pages, and of every movie, go to build/site-screens/."""
     SCREENS.mkdir(parents=True, exist_ok=True)
-    for name, viewport in (("laptop", {"width": 1366, "height": 768}), ("phone", {"width": 390, "height": 844})):
-        visit = Visit(browser, site, viewport)
-        for page_name in ("index", "lessons/06_lerp_nlerp_slerp"):
-            page = visit.open(f"{site}/{page_name}.html")
+    visit = Visit(browser, site, viewport)
+    totals, problems = {}, []
+    for url in all_pages(browser, site):
+        page = visit.open(url)
+        page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=30_000)
+        page.evaluate("""() => Promise.all([...document.querySelectorAll('video')].map(v =>
+            v.readyState >= 1 ? null : new Promise(r => v.addEventListener('loadedmetadata', r))))""")
+        fit = page.evaluate(FIT)
+        for kind, count in fit["counts"].items():
+            totals[kind] = totals.get(kind, 0) + count
+        problems += [f"{url.removeprefix(site)}: {p}" for p in fit["problems"]]
+        if fit["width"] > viewport["width"] + 1:
+            problems.append(f"{url.removeprefix(site)} is {fit['width']} px wide")
+        page_name = url.removeprefix(site + "/").removesuffix(".html")
+        if page_name in SCREENSHOT_PAGES:
             page.screenshot(path=str(SCREENS / f"{name}-{page_name.replace('/', '-')}.png"))
-            width = page.evaluate("() => document.documentElement.scrollWidth")
-            assert width <= viewport["width"] + 1, f"{page_name} is wider than the {name} screen: {width}"
-        visit.page.close()
-        assert not visit.outside
+        for k, video in enumerate(page.locator("video").all()):
+            video.scroll_into_view_if_needed()
+            video.screenshot(path=str(SCREENS / f"{name}-{page_name.replace('/', '-')}-movie-{k}.png"))
+    visit.page.close()
+    print(f"{name}: checked {totals}")
+    assert totals["img"] >= 45 and totals["video"] == 4 and totals["math"] > 1000, totals
+    (SCREENS / f"{name}-problems.txt").write_text("\n".join(problems) + "\n")
+    assert not problems, problems[:10]
+    assert not visit.outside

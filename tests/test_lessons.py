@@ -238,3 +238,17 @@ def test_small_sizes_are_masked_for_nbval_and_others_are_not():
     for kept in (0.046, 2.5e-8, 12.0, 1e-3):
         assert mask(f"error {small(kept)} rad") == f"error {small(kept)} rad"
     assert mask("tolerance 1e-12, 640x480, 1.0000") == "tolerance 1e-12, 640x480, 1.0000"
+
+
+def test_movies_fit_a_laptop_window(tmp_path):
+    """No movie is wider than flight.MAX_WIDTH, and the embedded player scales down to the
+    width of its container where that is narrower."""
+    keys = quatlib.align_signs(quatlib.from_euler("ZYX", np.radians([[0, 0, 0], [60, 20, 0]])))
+    paths = {name: quatlib.slerp(keys[0], keys[1], np.linspace(0, 1, 3)) for name in "abcd"}
+    with pytest.raises(ValueError, match="wider than 900 px"):
+        flight.write_paths_movie(paths, np.linspace(0, 1, 3), tmp_path / "wide.mp4",
+                                 panel=(256, 256))
+    flight.write_movie(keys, np.linspace(0, 1, 3), tmp_path / "f.mp4", fps=8)
+    html = flight.video(tmp_path / "f.mp4")._repr_html_()
+    assert f'width="{3 * flight.PANEL[0]}"' in html and 3 * flight.PANEL[0] <= flight.MAX_WIDTH
+    assert 'style="max-width: 100%; height: auto"' in html
