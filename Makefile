@@ -12,41 +12,55 @@ ACTIONLINT := tools/actionlint/node_modules/actionlint/main.wasm
 # Students work on copies in $(LAB_DIR) (ignored by git); the committed lessons are never opened.
 LAB_DIR ?= my-lessons
 
-.PHONY: test lab fresh notebooks notebooks-check exercises grade bench e2e site site-check clean
+.PHONY: test lab fresh notebooks notebooks-check bench-widgets exercises grade bench e2e site site-check clean
 
 # (Re)build the environment when it is missing or older than pyproject.toml.
+# Long steps run through scripts/heartbeat.py, which prints a line whenever one goes quiet for 10 s.
+HEARTBEAT := $(PYTHON) scripts/heartbeat.py
+
 $(STAMP): pyproject.toml
-	@echo "Setting up $(VENV), first time only: about 1.7 GB once installed, a minute or more on a fast network"
+	@echo "[1/3] Setting up $(VENV), first time only: about 1.7 GB of packages, 1.5 to 3 minutes on a fast network"
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --progress-bar off -e '.[test]'
+	@$(HEARTBEAT) "upgrading pip" -- $(BIN)/python -m pip install --quiet --upgrade pip
+	@echo "[2/3] Downloading and installing quatlib's packages (numpy, pyvista and VTK, JupyterLab, ...)"
+	@$(HEARTBEAT) "installing packages" -- $(BIN)/python -m pip install -e '.[test]'
 	touch $(STAMP)
 	@echo "$(VENV) is ready"
 
 $(BENCH_STAMP): $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	@echo "Installing the bench extra into $(VENV) (first time only)"
+	@$(HEARTBEAT) "installing the bench extra" -- $(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $(BENCH_STAMP)
 
 $(E2E_STAMP): $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,e2e]'
+	@echo "Installing the e2e extra into $(VENV) (first time only)"
+	@$(HEARTBEAT) "installing the e2e extra" -- $(BIN)/python -m pip install --quiet -e '.[test,e2e]'
 	touch $(E2E_STAMP)
 
 $(SITE_STAMP): $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,site]'
+	@echo "Installing the site extra into $(VENV) (first time only)"
+	@$(HEARTBEAT) "installing the site extra" -- $(BIN)/python -m pip install --quiet -e '.[test,site]'
 	touch $(SITE_STAMP)
 
+# Without a network npm gives up within a minute; the actionlint tests are then skipped with a
+# message (CI, which has the npm registry, fails instead of skipping).
 $(ACTIONLINT): tools/actionlint/package-lock.json
-	cd tools/actionlint && npm ci --no-audit --no-fund --loglevel=error
-	touch $(ACTIONLINT)
+	@echo "[3/3] Installing actionlint from npm for the workflow tests (first time only; gives up after 60 s without network)"
+	@cd tools/actionlint && $(PYTHON) ../../scripts/heartbeat.py "installing actionlint" -- timeout 60 npm ci --no-audit --no-fund --loglevel=error --fetch-retries=1 --fetch-timeout=20000 \
+	  && touch $(CURDIR)/$(ACTIONLINT) \
+	  || echo "npm ci did not finish (no network?): tests/test_workflows.py will skip actionlint and say so"
 
 test: $(STAMP) $(if $(shell command -v npm),$(ACTIONLINT))
+	@echo "Running every test: unit, property and oracle tests, doctests, workflows, then nbval over the twelve lessons (about 2 minutes)"
 	$(BIN)/python -m pytest
 
-# Copies new lessons into $(LAB_DIR), keeps the copies already there, and opens them.
+# Copies new lessons into $(LAB_DIR) (trusted: their movies show before they are run), keeps the
+# copies already there, and opens them; no news pop-up, no update check (nothing is fetched).
 # Token authentication stays on: open the URL with ?token=... that JupyterLab prints.
 lab: $(STAMP)
 	$(BIN)/python scripts/student_copies.py sync --target $(LAB_DIR)
-	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=$(LAB_DIR) $(if $(filter 0,$(shell id -u)),--allow-root) $(LAB_ARGS)
+	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=$(LAB_DIR) $(if $(filter 0,$(shell id -u)),--allow-root) \
+	  --LabApp.news_url=None --LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate $(LAB_ARGS)
 
 # A fresh copy of one lesson: make fresh LESSON=03 (the old copy goes to $(LAB_DIR)/old/).
 fresh:
@@ -76,15 +90,20 @@ e2e: $(E2E_STAMP)
 	$(BIN)/python -m pytest e2e -o addopts="-p no:cacheprovider" -v
 
 # The self-study website from the committed lessons, into build/site (open build/site/index.html).
+# REPOSITORY=address names the repository on the pages (default: GitHub Actions' or git's origin).
 site: $(SITE_STAMP)
-	$(BIN)/python scripts/build_site.py
+	$(if $(REPOSITORY),QUATLIB_REPOSITORY=$(REPOSITORY)) $(BIN)/python scripts/build_site.py
 
 # Build the site with the network cut off and check every page in headless Chromium.
 site-check: $(SITE_STAMP)
-	$(BIN)/python -m pytest site/test_site.py -o addopts="-p no:cacheprovider" -v
+	$(if $(REPOSITORY),QUATLIB_REPOSITORY=$(REPOSITORY)) $(BIN)/python -m pytest site/test_site.py -o addopts="-p no:cacheprovider" -v
 
 bench: $(BENCH_STAMP)
 	$(BIN)/python benchmarks/bench.py
+
+# How long each lesson's sliders take to make their new picture, in the kernel (make e2e: in Chromium).
+bench-widgets: $(STAMP)
+	$(BIN)/python benchmarks/widgets.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info tools/actionlint/node_modules

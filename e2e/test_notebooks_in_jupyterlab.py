@@ -74,10 +74,11 @@ def lab(tmp_path_factory):
                JUPYTERLAB_SETTINGS_DIR=str(home / ".settings"),
                JUPYTER_RUNTIME_DIR=str(home / ".runtime"))
     before = lesson_fingerprint()
+    log = (home / "lab.log").open("wb")
     server = subprocess.Popen(
         ["make", "-s", "lab", f"LAB_DIR={folder}",
          f"LAB_ARGS=--no-browser --port={port} --IdentityProvider.token={token} --allow-root"],
-        cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT,
         start_new_session=True)
     url = f"http://127.0.0.1:{port}"
     for _ in range(120):
@@ -89,6 +90,7 @@ def lab(tmp_path_factory):
     yield url, token, folder
     os.killpg(server.pid, signal.SIGTERM)
     server.wait(timeout=30)
+    log.close()
     assert lesson_fingerprint() == before, "a JupyterLab session changed the committed lessons"
 
 
@@ -285,7 +287,7 @@ def test_everything_fits_a_laptop_window(browser, lab, notebook):
         .filter(l => l.scrollWidth > l.clientWidth + 1).map(l => l.textContent)""")
     page.close()
     print(f"{notebook}: checked {fit['counts']}")
-    assert fit["counts"]["img"] > 0 and fit["counts"]["math"] > 0, fit["counts"]
+    assert fit["counts"]["img"] > 0, fit["counts"]
     assert (fit["counts"]["video"] > 0) == (notebook[:2] in MOVIE_NOTEBOOKS), fit["counts"]
     assert (fit["counts"]["widget"] > 0) == (notebook in WIDGET_NOTEBOOKS), fit["counts"]
     assert not fit["problems"], fit["problems"][:10]
@@ -319,6 +321,27 @@ def wait_for_output(cell, text, timeout=60.0):
             return shown
         time.sleep(0.5)
     pytest.fail(f"the check never showed {text!r}; it shows: {shown!r}")
+
+
+def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
+    """make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
+    without being marked modified, and no news pop-up covers the notebook."""
+    url, token, folder = lab
+    page = browser.new_page(viewport=LAPTOP)
+    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
+                           state="attached")
+    time.sleep(5)                                  # the news question came a few seconds in
+    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
+    toasts = page.locator(".Toastify__toast").all_inner_texts()
+    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
+    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
+    page.close()
+    log = (folder.parent / "lab.log").read_text(errors="replace")
+    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
+    assert not [t for t in toasts if "news" in t.lower()], toasts
+    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
+    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
 
 
 def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab):

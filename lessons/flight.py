@@ -87,6 +87,28 @@ def frame(keys, s_value, methods=METHODS, s_trail=None, panel=PANEL):
     return image
 
 
+class FlightView:
+    """The side-by-side flight kept in one plotter for a widget: each picture moves the
+    airplanes and sets the clocks, then renders (see scenes.AirplaneView for why the OpenGL
+    context is made current first)."""
+
+    def __init__(self, keys, methods=METHODS, panel=PANEL):
+        self.keys, self.methods = keys, methods
+        s_trail = np.linspace(0, len(keys) - 1, 200)
+        self.plotter, self.actors, self.clocks = new_flight_scene(
+            keys, flight_paths(keys, s_trail, methods), panel)
+
+    def image(self, s_value):
+        """The flight at time `s_value` as a PIL image (like `frame`)."""
+        show(self.actors, self.clocks,
+             [quatlib.interpolate(self.keys, s_value, m) for m in self.methods], s_value)
+        self.plotter.ren_win.MakeCurrent()
+        return scenes.snapshot(self.plotter)
+
+    def close(self):
+        self.plotter.close()
+
+
 def speed_strip(speeds, times, width, height=SPEED_STRIP_HEIGHT, key_times=(), title=None,
                 ylabel="deg/s", colors=None):
     """The plot under a movie: (RGB array (height, width, 3), function that draws a cursor).

@@ -86,14 +86,16 @@ def add_airplane(plotter, q=None, color="lightsteelblue", opacity=1.0):
 
 def add_body_axes(plotter, q=None, length=1.25):
     """Arrows along the rotated body axes (x red, y green, z blue); for a 3x3 matrix q, the
-    arrows are its columns, stretched as the matrix stretches them."""
+    arrows are its columns, stretched as the matrix stretches them. Returns the three actors."""
     matrix = linear_map(quatlib.identity() if q is None else q)
+    actors = []
     for axis, color in zip(np.eye(3), AXIS_COLORS):
         direction = matrix @ axis
         arrow = pv.Arrow(start=(0, 0, 0), direction=direction,
                          scale=length * np.linalg.norm(direction), tip_length=0.12,
                          tip_radius=0.04, shaft_radius=0.012)
-        plotter.add_mesh(arrow, color=color)
+        actors.append(plotter.add_mesh(arrow, color=color))
+    return actors
 
 
 def add_rotation_axis(plotter, axis, length=1.55, color="darkorange"):
@@ -146,7 +148,7 @@ def snapshot(plotter, path=None):
 def png_bytes(image):
     """A PIL image as PNG bytes (for an ipywidgets.Image)."""
     buffer = io.BytesIO()
-    image.save(buffer, format="PNG")
+    image.save(buffer, format="PNG", compress_level=1)     # fast: widgets send one per change
     return buffer.getvalue()
 
 
@@ -167,6 +169,49 @@ def airplane_png(q, axis=None, window_size=(480, 320)):
     image = snapshot(plotter)
     plotter.close()
     return png_bytes(image)
+
+
+def turn_z_onto(direction):
+    """A unit quaternion that turns +z onto the direction of `direction` (a 3-vector)."""
+    d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    w = 1.0 + d[2]                                # q = [1 + z . d, z x d], normalized
+    if w < 1e-12:                                 # d = -z: half a turn about x
+        return np.array([0.0, 1.0, 0.0, 0.0])
+    return quatlib.normalize(np.array([w, -d[1], d[0], 0.0]))
+
+
+class AirplaneView:
+    """The airplane with its body axes (and a rotation axis if asked for) in one off-screen
+    plotter that a widget keeps: each picture only moves the actors (``user_matrix``) and
+    renders, about a tenth of the time of a new plotter (`airplane_png`).
+
+    The plotter's OpenGL context is made current again before every render: widget callbacks
+    run when a comm message arrives, and a plotter re-rendered there without that returned
+    garbage pixels in JupyterLab (EGL). `make e2e` checks the pictures in a real browser.
+    """
+
+    def __init__(self, window_size=(480, 320)):
+        self.plotter = new_plotter(window_size=window_size)
+        self.moving = [add_airplane(self.plotter)] + add_body_axes(self.plotter)
+        # The rotation axis is drawn once along +z and turned onto the axis asked for (adding
+        # and removing actors would cost a new shader set-up on the next render).
+        self.axis_actors = add_rotation_axis(self.plotter, (0.0, 0.0, 1.0))
+        finish_view(self.plotter)
+
+    def png(self, q, axis=None):
+        """PNG bytes of the airplane turned by q, with the rotation axis `axis` (or none)."""
+        for actor in self.axis_actors:
+            actor.visibility = axis is not None
+            if axis is not None:
+                actor.user_matrix = homogeneous(turn_z_onto(axis))
+        matrix = homogeneous(q)
+        for actor in self.moving:
+            actor.user_matrix = matrix
+        self.plotter.ren_win.MakeCurrent()
+        return png_bytes(snapshot(self.plotter))
+
+    def close(self):
+        self.plotter.close()
 
 
 def add_ground_with_posts(plotter, radius=8.0, posts=12):

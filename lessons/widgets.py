@@ -92,6 +92,13 @@ def as_text(readout):
     return re.sub(r"[ \u00a0]+", " ", text).strip()
 
 
+def _airplane_view(window_size):
+    """The widget's own airplane scene, kept between its pictures (see scenes.AirplaneView)."""
+    from . import scenes
+
+    return scenes.AirplaneView(window_size)
+
+
 def _follow(controls, update):
     """Call `update` now, and again whenever one of `controls` changes its value."""
     for control in controls:
@@ -116,13 +123,12 @@ def axis_angle_explorer(axis=(0.0, 0.0, 1.0), vector=(1.0, 0.0, 0.0), render=Tru
         controls = [explorer.azimuth, explorer.elevation, angle]
     explorer.ui = widgets.VBox(controls + [readout, view])
 
+    scene = _airplane_view(AIRPLANE_SIZE) if render else None
+
     def update(_change=None):
         readout.value = describe_rotation(explorer.axis(), angle.value, vector)
         if render:
-            from . import scenes
-
-            view.value = scenes.airplane_png(explorer.rotation(), axis=explorer.axis(),
-                                             window_size=AIRPLANE_SIZE)
+            view.value = scene.png(explorer.rotation(), axis=explorer.axis())
 
     _follow(controls, update)
     return explorer
@@ -193,12 +199,12 @@ def euler_explorer(render=True):
     view = _image(*AIRPLANE_SIZE)
     explorer = EulerExplorer(widgets.VBox([yaw, pitch, roll, readout, view]),
                              yaw, pitch, roll, readout, view)
+    scene = _airplane_view(AIRPLANE_SIZE) if render else None
+
     def update(_change=None):
         readout.value = describe_euler([yaw.value, pitch.value, roll.value])
         if render:
-            from . import scenes
-
-            view.value = scenes.airplane_png(explorer.rotation(), window_size=AIRPLANE_SIZE)
+            view.value = scene.png(explorer.rotation())
 
     _follow([yaw, pitch, roll], update)
     return explorer
@@ -250,39 +256,98 @@ def interpolation_explorer(a, b, render=True):
     return explorer
 
 
-def _interpolation_picture(explorer):
-    """PNG of the three paths in the projection with the current points marked."""
+def _png(figure):
+    """PNG bytes of a figure drawn at its own size (fast compression: one per slider change)."""
     import io
 
-    from matplotlib.figure import Figure
-
-    from . import hypersphere
-
-    dpi = 80
-    figure = Figure(figsize=(PROJECTION_SIZE[0] / dpi, PROJECTION_SIZE[1] / dpi))
-    ax = figure.add_subplot(projection="3d")
-    hypersphere.draw_reference(ax, limit=1.1)
-    ts = np.linspace(0, 1, 101)
-    a, b = explorer.a, explorer.b
-    styles = [("lerp (chord)", "tab:red", "--", False), ("nlerp", "tab:orange", "-", True),
-              ("slerp", "tab:blue", "-", True)]
-    for (name, color, line, on_sphere), f, point in zip(
-            styles, (quatlib.lerp, quatlib.nlerp, quatlib.slerp), explorer.points()):
-        hypersphere.draw_path(ax, f(a, b, ts), normalize=on_sphere, color=color, ls=line,
-                              lw=1.5, label=name)
-        hypersphere.draw_points(ax, point, normalize=on_sphere, color=color, s=50,
-                                depthshade=False)
-    hypersphere.draw_points(ax, np.array([a, b]), ["a", "b"], color="black", s=20, offset=0.03)
-    arc = quatlib.slerp(a, b, ts)
-    hypersphere.zoom(ax, arc, margin=0.1)
-    hypersphere.face_on(ax, arc)
-    ax.set_axis_off()            # face-on and zoomed, the coordinate axes only get in the way
-    ax.set_title(f"t = {explorer.t.value:.2f}: the three paths seen face-on in the S^3 "
-                 f"projection", fontsize=10)
-    ax.legend(loc="upper left", fontsize=8)
     buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi)
+    figure.savefig(buffer, format="png", dpi=figure.dpi, pil_kwargs={"compress_level": 1})
     return buffer.getvalue()
+
+
+class _Blitted:
+    """A figure whose still parts are drawn once: each picture pastes that background and draws
+    only the `moving` artists on it (matplotlib's blitting), then encodes the PNG. `redraw()`
+    after a change to a still part (a curve, the axis limits)."""
+
+    def __init__(self, figure, moving):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        self.figure, self.moving = figure, list(moving)
+        self.canvas = FigureCanvasAgg(figure)
+        for artist in self.moving:
+            artist.set_animated(True)
+        self.background = None
+
+    def redraw(self):
+        self.background = None
+
+    def png(self):
+        import io
+
+        from PIL import Image
+
+        if self.background is None:
+            self.canvas.draw()
+            self.background = self.canvas.copy_from_bbox(self.figure.bbox)
+        else:
+            self.canvas.restore_region(self.background)
+        for artist in self.moving:
+            if hasattr(artist, "do_3d_projection"):
+                artist.do_3d_projection()
+            self.figure.draw_artist(artist)
+        pixels = np.asarray(self.canvas.buffer_rgba())[..., :3]
+        buffer = io.BytesIO()
+        Image.fromarray(pixels).save(buffer, format="PNG", compress_level=1)
+        return buffer.getvalue()
+
+
+def _move_points(handle, qs, normalize=True):
+    """Move a scatter of draw_points to the projections of the quaternions qs."""
+    from . import hypersphere  # noqa: F401  (same projection)
+
+    points = np.atleast_2d(quatlib.stereographic(qs, normalize=normalize))
+    handle._offsets3d = tuple(points.T)
+
+
+def _interpolation_picture(explorer):
+    """PNG of the three paths in the projection with the current points marked. The figure and
+    the paths are drawn once; a change of t moves the three points and the title."""
+    if getattr(explorer, "_figure", None) is None:
+        from matplotlib.figure import Figure
+
+        from . import hypersphere
+
+        dpi = 80
+        figure = Figure(figsize=(PROJECTION_SIZE[0] / dpi, PROJECTION_SIZE[1] / dpi), dpi=dpi)
+        ax = figure.add_subplot(projection="3d")
+        hypersphere.draw_reference(ax, limit=1.1)
+        ts = np.linspace(0, 1, 101)
+        a, b = explorer.a, explorer.b
+        styles = [("lerp (chord)", "tab:red", "--", False), ("nlerp", "tab:orange", "-", True),
+                  ("slerp", "tab:blue", "-", True)]
+        handles = []
+        for (name, color, line, on_sphere), f, point in zip(
+                styles, (quatlib.lerp, quatlib.nlerp, quatlib.slerp), explorer.points()):
+            hypersphere.draw_path(ax, f(a, b, ts), normalize=on_sphere, color=color, ls=line,
+                                  lw=1.5, label=name)
+            handles.append((hypersphere.draw_points(ax, point, normalize=on_sphere, color=color,
+                                                    s=50, depthshade=False), on_sphere))
+        hypersphere.draw_points(ax, np.array([a, b]), ["a", "b"], color="black", s=20,
+                                offset=0.03)
+        arc = quatlib.slerp(a, b, ts)
+        hypersphere.zoom(ax, arc, margin=0.1)
+        hypersphere.face_on(ax, arc)
+        ax.set_axis_off()        # face-on and zoomed, the coordinate axes only get in the way
+        ax.legend(loc="upper left", fontsize=8)
+        title = ax.set_title("", fontsize=10)
+        explorer._figure = (_Blitted(figure, [h for h, _ in handles] + [title]), title, handles)
+    blitted, title, handles = explorer._figure
+    for (handle, on_sphere), point in zip(handles, explorer.points()):
+        _move_points(handle, point, normalize=on_sphere)
+    title.set_text(f"t = {explorer.t.value:.2f}: the three paths seen face-on in the S^3 "
+                   f"projection")
+    return blitted.png()
 
 
 @dataclass
@@ -326,12 +391,15 @@ def flight_scrubber(keys, render=True):
     view = _image(*FLIGHT_SIZE)
     scrubber = FlightScrubber(widgets.VBox([time, readout, view]), time, readout, view, keys)
 
+    if render:
+        from . import flight, scenes
+
+        scene = flight.FlightView(keys, panel=FLIGHT_PANEL)
+
     def update(_change=None):
         readout.value = describe_flight(keys, time.value)
         if render:
-            from . import flight, scenes
-
-            view.value = scenes.png_bytes(flight.frame(keys, time.value, panel=FLIGHT_PANEL))
+            view.value = scenes.png_bytes(scene.image(time.value))
 
     _follow([time], update)
     return scrubber
@@ -376,43 +444,45 @@ def power_explorer(q, render=True):
     explorer = PowerExplorer(widgets.VBox([t, readout, widgets.HBox([view, projection])]),
                              t, readout, view, projection, q)
 
+    scene = _airplane_view(AIRPLANE_SIZE) if render else None
+    cache = {}
+
     def update(_change=None):
         readout.value = describe_power(q, t.value)
         if render:
-            from . import scenes
-
             axis, _ = quatlib.to_axis_angle(q)
-            view.value = scenes.airplane_png(explorer.rotation(), axis=axis,
-                                             window_size=AIRPLANE_SIZE)
-            projection.value = _power_picture(q, t.value)
+            view.value = scene.png(explorer.rotation(), axis=axis)
+            projection.value = _power_picture(q, t.value, cache)
 
     _follow([t], update)
     return explorer
 
 
-def _power_picture(q, t):
-    """PNG: the curve q^s, s in [-1, 2], on the S^3 projection, with q^t marked."""
-    import io
+def _power_picture(q, t, cache=None):
+    """PNG: the curve q^s, s in [-1, 2], on the S^3 projection, with q^t marked. With a dict
+    `cache`, the figure is drawn once and later calls only move the point and the title."""
+    if cache is None or "blitted" not in cache:
+        from matplotlib.figure import Figure
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+        from . import hypersphere
 
-    from . import hypersphere
-
-    dpi = 80
-    figure = Figure(figsize=(POWER_PROJECTION_SIZE[0] / dpi, POWER_PROJECTION_SIZE[1] / dpi))
-    FigureCanvasAgg(figure)
-    ax = figure.add_subplot(projection="3d")
-    hypersphere.draw_reference(ax, limit=1.1)
-    s = np.linspace(-1, 2, 121)
-    hypersphere.draw_path(ax, quatlib.power(q, s), color="tab:blue", lw=1.5)
-    hypersphere.draw_points(ax, q[np.newaxis], ["q"], color="black", s=15, offset=0.06)
-    hypersphere.draw_points(ax, quatlib.power(q, t), color="tab:red", s=45, depthshade=False)
-    ax.set(xlabel="", ylabel="", zlabel="")
-    ax.set_title(f"q^t on the S^3 projection, t = {t:.2f}", fontsize=9)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi)
-    return buffer.getvalue()
+        dpi = 80
+        figure = Figure(figsize=(POWER_PROJECTION_SIZE[0] / dpi, POWER_PROJECTION_SIZE[1] / dpi),
+                        dpi=dpi)
+        ax = figure.add_subplot(projection="3d")
+        hypersphere.draw_reference(ax, limit=1.1)
+        s = np.linspace(-1, 2, 121)
+        hypersphere.draw_path(ax, quatlib.power(q, s), color="tab:blue", lw=1.5)
+        hypersphere.draw_points(ax, q[np.newaxis], ["q"], color="black", s=15, offset=0.06)
+        point = hypersphere.draw_points(ax, quatlib.power(q, t), color="tab:red", s=45,
+                                        depthshade=False)
+        ax.set(xlabel="", ylabel="", zlabel="")
+        title = ax.set_title("", fontsize=9)
+        cache = {} if cache is None else cache
+        cache.update(blitted=_Blitted(figure, [point, title]), title=title, point=point)
+    _move_points(cache["point"], quatlib.power(q, t))
+    cache["title"].set_text(f"q^t on the S^3 projection, t = {t:.2f}")
+    return cache["blitted"].png()
 
 
 @dataclass
@@ -455,7 +525,8 @@ def describe_spline(keys, times, tension, continuity, bias, t):
     jump = [np.degrees(np.linalg.norm(quatlib.to_rotation_vector(quatlib.multiply(a[1], quatlib.conjugate(a[0])))
                                       - quatlib.to_rotation_vector(quatlib.multiply(b[1], quatlib.conjugate(b[0])))) / h)
             for a, b in zip(np.swapaxes(after, 0, 1), np.swapaxes(before, 0, 1))]
-    return (f"tension {format_number(tension, 2)}, continuity {format_number(continuity, 2)}, "
+    return (f"time {format_number(t, 2)} s | "
+            f"tension {format_number(tension, 2)}, continuity {format_number(continuity, 2)}, "
             f"bias {format_number(bias, 2)} | jump of the angular velocity at the interior keys: "
             f"{', '.join(format_number(j, 1) for j in jump)} deg/s")
 
@@ -476,55 +547,79 @@ def spline_explorer(keys, times, render=True):
         widgets.VBox([tension, continuity, bias, time, readout, widgets.HBox([plot, view])]),
         tension, continuity, bias, time, readout, plot, view, keys, times)
 
+    scene = _airplane_view(SPLINE_AIRPLANE_SIZE) if render else None
+
     def update(_change=None):
         readout.value = describe_spline(keys, times, *explorer.parameters(), time.value)
         if render:
-            from . import scenes
-
             plot.value = _spline_picture(explorer)
-            view.value = scenes.airplane_png(explorer.rotation(), window_size=SPLINE_AIRPLANE_SIZE)
+            view.value = scene.png(explorer.rotation())
 
     _follow([tension, continuity, bias, time], update)
     return explorer
 
 
 def _spline_picture(explorer):
-    """PNG: the spline on the S^3 projection (left) and its angular speed (right)."""
-    import io
-
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from . import hypersphere
-
+    """PNG: the spline on the S^3 projection (left) and its angular speed (right). The figure
+    is built once; tension, continuity and bias redraw the two curves, the time slider only
+    moves the red point and the red line."""
     keys, times = explorer.keys, explorer.times
     s = np.linspace(times[0], times[-1], 401)
-    path = quatlib.splines.kochanek_bartels(keys, s, *explorer.parameters(), times=times)
-    reference = quatlib.splines.catmull_rom(keys, s, times)
-    speed = np.degrees(np.linalg.norm(quatlib.angular_velocity(path, s), axis=-1))
-    dpi = 80
-    figure = Figure(figsize=(SPLINE_PLOT_SIZE[0] / dpi, SPLINE_PLOT_SIZE[1] / dpi), dpi=dpi)
-    FigureCanvasAgg(figure)
-    ax = figure.add_subplot(1, 2, 1, projection="3d")
-    hypersphere.draw_reference(ax, limit=1.1)
-    hypersphere.draw_path(ax, reference, color="lightgray", lw=1.5)
-    hypersphere.draw_path(ax, path, color="tab:blue", lw=1.8)
-    hypersphere.draw_points(ax, keys, color="black", s=12)
-    now = quatlib.splines.kochanek_bartels(keys, explorer.time.value, *explorer.parameters(),
-                                           times=times)
-    hypersphere.draw_points(ax, now, color="tab:red", s=30, depthshade=False)
-    hypersphere.zoom(ax, np.concatenate([path, reference]), margin=0.05)
-    ax.set(xlabel="", ylabel="", zlabel="", xticklabels=[], yticklabels=[], zticklabels=[])
-    ax.set_title("path on S^3 (gray: Catmull-Rom)", fontsize=8)
-    speed_axes = figure.add_subplot(1, 2, 2)
-    speed_axes.plot(s, speed, color="tab:blue", lw=1.5)
-    for key_time in times:
-        speed_axes.axvline(key_time, color="gray", lw=0.6, ls=":")
-    speed_axes.axvline(explorer.time.value, color="tab:red", lw=1)
-    speed_axes.set(xlabel="time (s)", ylim=(0, max(60.0, 1.1 * speed.max())))
-    speed_axes.set_title("angular speed (deg/s)", fontsize=8)
-    speed_axes.tick_params(labelsize=7)
-    figure.subplots_adjust(left=0.02, right=0.98, bottom=0.16, top=0.9, wspace=0.25)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi)
-    return buffer.getvalue()
+    parameters = explorer.parameters()
+    cache = getattr(explorer, "_figure", None)
+    if cache is None:
+        from matplotlib.figure import Figure
+
+        from . import hypersphere
+
+        reference = quatlib.splines.catmull_rom(keys, s, times)
+        dpi = 80
+        figure = Figure(figsize=(SPLINE_PLOT_SIZE[0] / dpi, SPLINE_PLOT_SIZE[1] / dpi), dpi=dpi)
+        ax = figure.add_subplot(1, 2, 1, projection="3d")
+        hypersphere.draw_reference(ax, limit=1.1)
+        hypersphere.draw_path(ax, reference, color="lightgray", lw=1.5)
+        path_line = hypersphere.draw_path(ax, reference, color="tab:blue", lw=1.8)
+        hypersphere.draw_points(ax, keys, color="black", s=12)
+        now = hypersphere.draw_points(ax, keys[0], color="tab:red", s=30, depthshade=False)
+        ax.set(xlabel="", ylabel="", zlabel="", xticklabels=[], yticklabels=[], zticklabels=[])
+        ax.set_title("path on S^3 (gray: Catmull-Rom)", fontsize=8)
+        speed_axes = figure.add_subplot(1, 2, 2)
+        (speed_line,) = speed_axes.plot(s, np.zeros_like(s), color="tab:blue", lw=1.5)
+        for key_time in times:
+            speed_axes.axvline(key_time, color="gray", lw=0.6, ls=":")
+        cursor = speed_axes.axvline(explorer.time.value, color="tab:red", lw=1)
+        speed_axes.set(xlabel="time (s)")
+        speed_axes.set_title("angular speed (deg/s)", fontsize=8)
+        speed_axes.tick_params(labelsize=7)
+        figure.subplots_adjust(left=0.02, right=0.98, bottom=0.16, top=0.9, wspace=0.25)
+        cache = explorer._figure = {
+            "blitted": _Blitted(figure, [path_line, speed_line, now, cursor]), "ax": ax,
+            "path": path_line, "now": now, "speed_axes": speed_axes, "speed": speed_line,
+            "cursor": cursor, "reference": reference, "parameters": None, "box": None}
+    if cache["parameters"] != parameters:                 # the curve itself changed
+        from . import hypersphere
+
+        path = quatlib.splines.kochanek_bartels(keys, s, *parameters, times=times)
+        speed = np.degrees(np.linalg.norm(quatlib.angular_velocity(path, s), axis=-1))
+        cache["path"].set_data_3d(*quatlib.stereographic(path).T)
+        cache["speed"].set_ydata(speed)
+        # The curves are redrawn on the still background; the axes (their limits) only when
+        # the new curve leaves them.
+        points = quatlib.stereographic(path)
+        box = cache["box"]
+        top = max(60.0, 1.1 * speed.max())
+        if (box is None or (points < box[0]).any() or (points > box[1]).any()
+                or speed.max() > cache["speed_axes"].get_ylim()[1]):
+            hypersphere.zoom(cache["ax"], np.concatenate([path, cache["reference"]]), margin=0.05)
+            cache["ax"].set(xticklabels=[], yticklabels=[], zticklabels=[])
+            cache["box"] = (np.array([cache["ax"].get_xlim()[0], cache["ax"].get_ylim()[0],
+                                      cache["ax"].get_zlim()[0]]),
+                            np.array([cache["ax"].get_xlim()[1], cache["ax"].get_ylim()[1],
+                                      cache["ax"].get_zlim()[1]]))
+            cache["speed_axes"].set_ylim(0, top)
+            cache["blitted"].redraw()
+        cache["parameters"] = parameters
+    now = quatlib.splines.kochanek_bartels(keys, explorer.time.value, *parameters, times=times)
+    _move_points(cache["now"], now)
+    cache["cursor"].set_xdata([explorer.time.value, explorer.time.value])
+    return cache["blitted"].png()

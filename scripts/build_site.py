@@ -30,6 +30,8 @@ SOURCE = ROOT / "build" / "site-src"
 OUTPUT = ROOT / "build" / "site"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+#: Cells with this tag speak about a running notebook (JupyterLab, trust, the kernel): not on the site.
+NOTEBOOK_ONLY = "notebook-only"
 
 #: Rotatable 3D views: (lesson prefix, text of the cell after which the view goes, view name).
 VIEWS = [("00", "scenes.side_by_side([quatlib.identity(), q_array]", "airplane"),
@@ -37,7 +39,11 @@ VIEWS = [("00", "scenes.side_by_side([quatlib.identity(), q_array]", "airplane")
 
 
 def repository_url():
-    """https://github.com/owner/repo of this clone, from GitHub Actions or the git remote."""
+    """The address of this course's repository: the setting QUATLIB_REPOSITORY (`make site
+    REPOSITORY=...`), else GitHub Actions' repository, else the git remote `origin` (a GitHub
+    address as https://github.com/owner/repo); "" when none is known."""
+    if os.environ.get("QUATLIB_REPOSITORY"):
+        return os.environ["QUATLIB_REPOSITORY"].strip()
     if os.environ.get("GITHUB_REPOSITORY"):
         return f"https://github.com/{os.environ['GITHUB_REPOSITORY']}"
     try:
@@ -45,16 +51,24 @@ def repository_url():
                                 capture_output=True, text=True).stdout.strip()
     except OSError:
         return ""
-    match = re.search(r"github\.com[:/]([^/]+/[^/.]+)", remote)
-    return f"https://github.com/{match.group(1)}" if match else ""
+    match = re.search(r"github\.com[:/]([^/]+/[^/]+?)(\.git)?/?$", remote)
+    return f"https://github.com/{match.group(1)}" if match else remote
+
+
+def clone_advice(repository):
+    """How to get the repository, naming it when it is known."""
+    if repository:
+        return f"clone the repository (`git clone {repository}`)"
+    return ("get a copy of this course's repository (ask whoever gave you this site for its "
+            "address)")
 
 
 def run_note(notebook_path, repository):
     lines = ["```{admonition} Run this page\n:class: run-this\n",
              "This page is a static copy: the figures and numbers are those the notebook printed. "
-             "To run it, change it and drag its sliders, clone the repository and type `make lab`; "
-             f"your copy of this lesson is then `my-lessons/{notebook_path}`."]
-    if repository:
+             f"To run it, change it and drag its sliders, {clone_advice(repository)} and type "
+             f"`make lab` in it; your copy of this lesson is then `my-lessons/{notebook_path}`."]
+    if repository.startswith("https://github.com/"):
         binder = (f"https://mybinder.org/v2/gh/{repository.removeprefix('https://github.com/')}"
                   f"/HEAD?labpath={notebook_path}")
         lines.append(f" Or run it online, without installing anything, on [Binder]({binder}).")
@@ -145,7 +159,7 @@ def export_views(folder):
     scenes.add_rotation_axis(plotter, [0, 0, 1])
     scenes.finish_view(plotter)
     files = {"airplane": "airplane.html"}
-    plotter.export_html(str(folder / files["airplane"]))
+    export_html(plotter, folder / files["airplane"])
     plotter.close()
 
     a = quatlib.from_axis_angle([1, 0, 0.2], np.radians(150))
@@ -164,13 +178,22 @@ def export_views(folder):
                      render_points_as_spheres=True)
     plotter.camera_position = [(3.0, -3.5, 2.5), (0.0, 0.0, 0.4), (0.0, 0.0, 1.0)]
     files["great-arc"] = "great-arc.html"
-    plotter.export_html(str(folder / files["great-arc"]))
+    export_html(plotter, folder / files["great-arc"])
     plotter.close()
     for name in files.values():            # vtk.js sets favicons from kitware.github.io: not offline
         page = folder / name
         page.write_text(page.read_text().replace("https://kitware.github.io/vtk-js/icon/favicon-",
                                                  "data:image/png;base64,#"))
     return files
+
+
+def export_html(plotter, path):
+    """A self-contained vtk.js page of the plotter's scene, through trame-pyvista (the site
+    extra installs it; Plotter.export_html only forwards to it, with a deprecation warning)."""
+    import contextlib
+
+    with contextlib.redirect_stdout(io.StringIO()):          # trame's "Using wasm_dir: ..."
+        plotter.trame.export_html(str(path))
 
 
 def view_cell(file_name, caption):
@@ -188,6 +211,8 @@ def prepare_lessons(repository, views):
     for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")):
         notebook = nbformat.read(path, as_version=4)
         static_widgets(notebook)
+        notebook.cells = [c for c in notebook.cells                  # advice about a running
+                          if NOTEBOOK_ONLY not in c.metadata.get("tags", [])]   # JupyterLab
         for prefix, after, view in VIEWS:
             if path.name.startswith(prefix):
                 index = next(i for i, c in enumerate(notebook.cells) if after in c.source)
@@ -209,7 +234,7 @@ def prepare_exercises(repository):
         nbformat.write(notebook, SOURCE / "exercises" / path.name)
 
 
-def index_page():
+def index_page(repository):
     readme = (ROOT / "README.md").read_text()
 
     def section(title):
@@ -229,7 +254,7 @@ assertion next to it in the notebook. Read them in order: each lesson says which
 needs.
 
 This site is a static copy. To run a lesson, change it, drag its sliders and check your
-exercise answers, clone the repository and type `make lab` (see its README).
+exercise answers, {clone_advice(repository)} and type `make lab` in it (see its README).
 
 ```{{toctree}}
 :caption: Lessons
@@ -248,6 +273,10 @@ exercise answers, clone the repository and type `make lab` (see its README).
 ## Conventions
 
 {section("Conventions")}
+
+## What each function accepts and refuses
+
+{section("What each function accepts and refuses")}
 
 ## Where the slides need care
 
@@ -283,11 +312,13 @@ def build():
     copy_mathjax(SOURCE / "_static")
     prepare_lessons(repository, views)
     prepare_exercises(repository)
-    (SOURCE / "index.md").write_text(index_page())
+    (SOURCE / "index.md").write_text(index_page(repository))
     if OUTPUT.exists():
         shutil.rmtree(OUTPUT)
     settings = json.dumps({"repository_url": repository})
-    subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", str(SOURCE), str(OUTPUT)],
+    # -W: a warning (a broken cross-reference, a missing image) fails the build.
+    subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
+                    str(SOURCE), str(OUTPUT)],
                    check=True, env=dict(os.environ, QUATLIB_SITE_SETTINGS=settings))
     size = sum(p.stat().st_size for p in OUTPUT.rglob("*") if p.is_file())
     print(f"site in {OUTPUT.relative_to(ROOT)}: {size / 1e6:.1f} MB, open "

@@ -48,6 +48,22 @@ def copy_name(path, exercises=None):
     return Path(path.name)
 
 
+def trust(path):
+    """Mark the notebook at `path` as trusted in Jupyter's signature database, as *Trust
+    Notebook* would: it came from the committed lessons, so its outputs (movies, HTML) may show
+    before it is run, and JupyterLab does not warn that it is untrusted. The file is not changed."""
+    try:
+        import nbformat
+        from nbformat.sign import NotebookNotary
+    except ImportError:                   # run by a Python without Jupyter: nothing to trust in
+        return
+    from jupyter_core.paths import jupyter_data_dir
+
+    Path(jupyter_data_dir()).mkdir(parents=True, exist_ok=True)     # where the database lives
+    notebook = nbformat.read(path, as_version=4)
+    NotebookNotary().sign(notebook)
+
+
 def load_record(target):
     path = target / RECORD
     return json.loads(path.read_text()) if path.exists() else {}
@@ -71,8 +87,11 @@ def sync(target=DEFAULT_TARGET, source=LESSONS, exercises=None):
             shutil.copyfile(lesson, copy)
             record[key] = digest(lesson)
             copied.append(key)
+            trust(copy)
         elif record.get(key) not in (None, digest(lesson)):
             changed.append(key)
+        elif record.get(key) == digest(copy):         # a copy still as it was handed out
+            trust(copy)
     save_record(target, record)
     return copied, changed
 
@@ -98,6 +117,7 @@ def fresh(prefix, target=DEFAULT_TARGET, source=LESSONS, exercises=None):
         print(f"your copy is kept as {kept.relative_to(target.parent)}")
     copy.parent.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(lesson, copy)
+    trust(copy)
     record = load_record(target)
     record[name.as_posix()] = digest(lesson)
     save_record(target, record)

@@ -25,9 +25,11 @@ mathjax_path = "mathjax/tex-svg.js"           # a local MathJax 3 (SVG output ne
 suppress_warnings = ["mystnb.unknown_mime_type", "myst.header"]
 
 _settings = json.loads(os.environ.get("QUATLIB_SITE_SETTINGS", "{}"))
+_web_address = _settings.get("repository_url", "")         # a web page, not a local path
+_web_address = _web_address if _web_address.startswith(("https://", "http://")) else ""
 html_theme_options = {
-    "repository_url": _settings.get("repository_url", ""),
-    "use_repository_button": bool(_settings.get("repository_url")),
+    "repository_url": _web_address,
+    "use_repository_button": bool(_web_address),
     "path_to_docs": "notebooks",
     "home_page_in_toc": True,
     "show_toc_level": 2,

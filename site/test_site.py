@@ -115,6 +115,9 @@ def test_every_page(site, browser):
             return copy.innerText; }""")
         raw = RAW_MATH.findall(text)
         assert not raw, (url, raw[:5])
+        kernel_only = [a for a in ("Trust Notebook", "run the cell", "player above is blank")
+                       if a.lower() in text.lower()]
+        assert not kernel_only, f"{url}: advice for a running notebook: {kernel_only}"
         math = page.locator(".math").count()                 # formulas MyST found in the text
         typeset = page.locator("mjx-container").count()
         assert typeset >= math, f"{url}: {math} formulas but only {typeset} typeset by MathJax"
@@ -261,3 +264,20 @@ def test_everything_fits_laptop_and_phone(site, browser, name, viewport):
     (SCREENS / f"{name}-problems.txt").write_text("\n".join(problems) + "\n")
     assert not problems, problems[:10]
     assert not visit.outside
+
+
+def test_the_pages_name_the_repository_they_tell_you_to_clone(monkeypatch):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import build_site
+
+    monkeypatch.setenv("QUATLIB_REPOSITORY", "https://example.org/course/quaternions.git")
+    address = build_site.repository_url()
+    assert address == "https://example.org/course/quaternions.git"
+    note = build_site.run_note("03_rotating_vectors.ipynb", address).source
+    assert "git clone https://example.org/course/quaternions.git" in note
+    assert "Binder" not in note                            # Binder only for GitHub
+    monkeypatch.delenv("QUATLIB_REPOSITORY")
+    monkeypatch.setenv("GITHUB_REPOSITORY", "someone/quatlib")
+    note = build_site.run_note("03_rotating_vectors.ipynb", build_site.repository_url()).source
+    assert "git clone https://github.com/someone/quatlib" in note and "mybinder.org" in note
+    assert "ask whoever gave you this site" in build_site.clone_advice("")

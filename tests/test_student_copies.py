@@ -9,6 +9,8 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 import student_copies  # noqa: E402
 
+REAL_TRUST = student_copies.trust
+
 
 @pytest.fixture
 def lessons(tmp_path):
@@ -17,6 +19,40 @@ def lessons(tmp_path):
     for name in ("00_start.ipynb", "01_next.ipynb"):
         (source / name).write_text(f'{{"lesson": "{name}"}}')
     return source
+
+
+@pytest.fixture(autouse=True)
+def trusted(monkeypatch):
+    """The copies sync trusts (the fake notebooks here are not real ones: recorded, not signed)."""
+    names = []
+    monkeypatch.setattr(student_copies, "trust", lambda path: names.append(Path(path).name))
+    return names
+
+
+def test_trust_signs_a_copy_without_changing_it(tmp_path, monkeypatch):
+    import nbformat
+    from nbformat.sign import NotebookNotary
+
+    monkeypatch.setenv("JUPYTER_DATA_DIR", str(tmp_path / "data"))
+    (tmp_path / "data").mkdir()
+    path = tmp_path / "lesson.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]), path)
+    before = path.read_bytes()
+    notary = NotebookNotary(data_dir=str(tmp_path / "data"))
+    assert not notary.check_signature(nbformat.read(path, as_version=4))
+    REAL_TRUST(path)
+    assert notary.check_signature(nbformat.read(path, as_version=4))
+    assert path.read_bytes() == before
+
+
+def test_sync_trusts_new_and_untouched_copies_only(lessons, tmp_path, trusted):
+    target = tmp_path / "my-lessons"
+    student_copies.sync(target, lessons)
+    assert sorted(trusted) == ["00_start.ipynb", "01_exercises.ipynb", "01_next.ipynb"]
+    (target / "00_start.ipynb").write_text('{"lesson": "mine"}')
+    trusted.clear()
+    student_copies.sync(target, lessons)
+    assert sorted(trusted) == ["01_exercises.ipynb", "01_next.ipynb"]   # not the edited one
 
 
 @pytest.fixture(autouse=True)
