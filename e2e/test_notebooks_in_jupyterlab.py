@@ -176,6 +176,21 @@ def looks_like_a_render(image):
     return 0.5 < white < 0.995
 
 
+LATENCIES = {}
+#: Times, in the page, from the next key press to the moment the last widget picture changes.
+WATCH_PICTURE = """() => {
+    const images = document.querySelectorAll('.jupyter-widgets img');
+    const img = images[images.length - 1];
+    window.__pictureLatency = null;
+    let pressed = null;
+    document.addEventListener('keydown', () => { pressed = performance.now(); },
+                              {capture: true, once: true});
+    const observer = new MutationObserver(() => {
+        if (pressed !== null) { window.__pictureLatency = performance.now() - pressed;
+                                observer.disconnect(); } });
+    observer.observe(img, {attributes: true, attributeFilter: ['src']}); }"""
+
+
 @pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
 def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     page = open_and_run_all(browser, lab, notebook)
@@ -184,10 +199,22 @@ def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     handle.focus()
     page.keyboard.press("Home")                    # start from the slider's minimum
     pictures = [next_picture(page, widget_images(page)[-1], must_change=False)]
+    latencies = []
     for _ in range(4):
+        page.evaluate(WATCH_PICTURE)
         page.keyboard.press("ArrowRight")
         pictures.append(next_picture(page, pictures[-1]))
+        latencies.append(page.evaluate("() => window.__pictureLatency"))
+    page.locator(".jp-OutputArea-output > .widget-vbox").last.screenshot(
+        path=str(SCREENS / f"moved-{notebook[:2]}.png"))          # after four slider steps
     page.close()
+    shown = [round(x) for x in latencies if x is not None]
+    LATENCIES[notebook] = shown
+    with (SCREENS / "widget-latency.txt").open("a") as out:
+        out.write(f"{notebook}: {shown} ms from key press to new picture\n")
+    print(f"{notebook}: {shown} ms from key press to new picture")
+    assert len(shown) == 4, latencies
+    assert sorted(shown)[1] < 500, f"the picture took {shown} ms to follow the slider"
     assert all(looks_like_a_render(p) for p in pictures), [
         round(float((p > 240).all(-1).mean()), 3) for p in pictures]
     changed = sum(not np.array_equal(a, b) for a, b in zip(pictures, pictures[1:]))
