@@ -129,7 +129,20 @@ def open_and_run_all(browser, lab, notebook, viewport=None):
     return page
 
 
+def accept_dialog(page):
+    """Accept a dialog that JupyterLab opened (seen on the first lesson a fresh server opens);
+    its text is printed and a screenshot saved."""
+    time.sleep(0.5)
+    dialogs = page.locator(".jp-Dialog")
+    if dialogs.count():
+        text = dialogs.first.inner_text()
+        page.screenshot(path=str(SCREENS / f"dialog-{int(time.time())}.png"))
+        print(f"a JupyterLab dialog was open: {text!r}; accepting it")
+        page.locator(".jp-Dialog .jp-mod-accept").first.click()
+
+
 def run_all(page):
+    accept_dialog(page)
     page.click(".lm-MenuBar-itemLabel:text-is('Run')")            # the menu, not a cell's text
     page.click(".lm-Menu-itemLabel:text-is('Run All Cells')")
 

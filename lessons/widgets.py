@@ -527,7 +527,7 @@ def describe_spline(keys, times, tension, continuity, bias, t):
             for a, b in zip(np.swapaxes(after, 0, 1), np.swapaxes(before, 0, 1))]
     return (f"time {format_number(t, 2)} s | "
             f"tension {format_number(tension, 2)}, continuity {format_number(continuity, 2)}, "
-            f"bias {format_number(bias, 2)} | jump of the angular velocity at the interior keys: "
+            f"bias {format_number(bias, 2)}<br>jump of the angular velocity at the interior keys: "
             f"{', '.join(format_number(j, 1) for j in jump)} deg/s")
 
 
