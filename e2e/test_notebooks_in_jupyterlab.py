@@ -74,10 +74,11 @@ def lab(tmp_path_factory):
                JUPYTERLAB_SETTINGS_DIR=str(home / ".settings"),
                JUPYTER_RUNTIME_DIR=str(home / ".runtime"))
     before = lesson_fingerprint()
+    log = (home / "lab.log").open("wb")
     server = subprocess.Popen(
         ["make", "-s", "lab", f"LAB_DIR={folder}",
          f"LAB_ARGS=--no-browser --port={port} --IdentityProvider.token={token} --allow-root"],
-        cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT,
         start_new_session=True)
     url = f"http://127.0.0.1:{port}"
     for _ in range(120):
@@ -89,6 +90,7 @@ def lab(tmp_path_factory):
     yield url, token, folder
     os.killpg(server.pid, signal.SIGTERM)
     server.wait(timeout=30)
+    log.close()
     assert lesson_fingerprint() == before, "a JupyterLab session changed the committed lessons"
 
 
@@ -127,7 +129,20 @@ def open_and_run_all(browser, lab, notebook, viewport=None):
     return page
 
 
+def accept_dialog(page):
+    """Accept a dialog that JupyterLab opened (seen on the first lesson a fresh server opens);
+    its text is printed and a screenshot saved."""
+    time.sleep(0.5)
+    dialogs = page.locator(".jp-Dialog")
+    if dialogs.count():
+        text = dialogs.first.inner_text()
+        page.screenshot(path=str(SCREENS / f"dialog-{int(time.time())}.png"))
+        print(f"a JupyterLab dialog was open: {text!r}; accepting it")
+        page.locator(".jp-Dialog .jp-mod-accept").first.click()
+
+
 def run_all(page):
+    accept_dialog(page)
     page.click(".lm-MenuBar-itemLabel:text-is('Run')")            # the menu, not a cell's text
     page.click(".lm-Menu-itemLabel:text-is('Run All Cells')")
 
@@ -174,6 +189,21 @@ def looks_like_a_render(image):
     return 0.5 < white < 0.995
 
 
+LATENCIES = {}
+#: Times, in the page, from the next key press to the moment the last widget picture changes.
+WATCH_PICTURE = """() => {
+    const images = document.querySelectorAll('.jupyter-widgets img');
+    const img = images[images.length - 1];
+    window.__pictureLatency = null;
+    let pressed = null;
+    document.addEventListener('keydown', () => { pressed = performance.now(); },
+                              {capture: true, once: true});
+    const observer = new MutationObserver(() => {
+        if (pressed !== null) { window.__pictureLatency = performance.now() - pressed;
+                                observer.disconnect(); } });
+    observer.observe(img, {attributes: true, attributeFilter: ['src']}); }"""
+
+
 @pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
 def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     page = open_and_run_all(browser, lab, notebook)
@@ -182,10 +212,22 @@ def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     handle.focus()
     page.keyboard.press("Home")                    # start from the slider's minimum
     pictures = [next_picture(page, widget_images(page)[-1], must_change=False)]
+    latencies = []
     for _ in range(4):
+        page.evaluate(WATCH_PICTURE)
         page.keyboard.press("ArrowRight")
         pictures.append(next_picture(page, pictures[-1]))
+        latencies.append(page.evaluate("() => window.__pictureLatency"))
+    page.locator(".jp-OutputArea-output > .widget-vbox").last.screenshot(
+        path=str(SCREENS / f"moved-{notebook[:2]}.png"))          # after four slider steps
     page.close()
+    shown = [round(x) for x in latencies if x is not None]
+    LATENCIES[notebook] = shown
+    with (SCREENS / "widget-latency.txt").open("a") as out:
+        out.write(f"{notebook}: {shown} ms from key press to new picture\n")
+    print(f"{notebook}: {shown} ms from key press to new picture")
+    assert len(shown) == 4, latencies
+    assert sorted(shown)[1] < 500, f"the picture took {shown} ms to follow the slider"
     assert all(looks_like_a_render(p) for p in pictures), [
         round(float((p > 240).all(-1).mean()), 3) for p in pictures]
     changed = sum(not np.array_equal(a, b) for a, b in zip(pictures, pictures[1:]))
@@ -202,7 +244,7 @@ def test_the_movie_plays_after_running(browser, lab):
             break
         time.sleep(0.5)
     page.close()
-    assert state["ready"] >= 2 and state["width"] == 960
+    assert state["ready"] >= 2 and state["width"] == 3 * flight.PANEL[0] <= flight.MAX_WIDTH
     assert abs(state["duration"] - flight.movie_seconds(97, fps=24)) < 0.1   # lesson 09's movie
 
 
@@ -223,21 +265,60 @@ def test_a_students_session_leaves_the_repository_alone(browser, lab):
     assert lesson_fingerprint() == before
 
 
-@pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
-def test_each_widget_fits_a_laptop_window_at_native_size(browser, lab, notebook):
-    """In a 1366 x 768 window with JupyterLab's default layout, each widget (controls and
-    picture) fits in the notebook's visible area, its pictures are not stretched, and no
-    slider label is cut off. Screenshots go to build/e2e-screens/laptop-*.png for a person to look at."""
+ALL_NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+MOVIE_NOTEBOOKS = {"07", "09", "10", "11"}
+
+#: Every picture, movie, formula and widget in the notebook, measured against the output area or
+#: rendered markdown that holds it, and that against the notebook's visible width.
+FIT = """() => {
+    const panel = document.querySelector('.jp-NotebookPanel-notebook');
+    const visible = panel.getBoundingClientRect();
+    const kinds = {img: 'img', video: 'video', 'mjx-container': 'math',
+                   'mjx-container > svg': 'math', 'mjx-container > mjx-math': 'math',
+                   '.jp-OutputArea-output > .jupyter-widgets': 'widget'};
+    const counts = {img: 0, video: 0, math: 0, widget: 0}, problems = [];
+    for (const [selector, kind] of Object.entries(kinds)) {
+        for (const el of panel.querySelectorAll(selector)) {
+            const box = el.getBoundingClientRect();
+            if (box.width === 0) continue;
+            counts[kind] += 1;
+            const holder = el.parentElement.closest('.jp-OutputArea-output, .jp-MarkdownOutput');
+            const room = holder.getBoundingClientRect();
+            const name = kind + ' ' + (el.getAttribute('src') || el.textContent || '').slice(0, 40);
+            if (box.left < room.left - 1 || box.right > room.right + 1)
+                problems.push(`${name}: ${Math.round(box.width)} px in ${Math.round(room.width)} px`);
+            if (room.right > visible.right + 1)
+                problems.push(`${name}: its output area ends at ${Math.round(room.right)} px, `
+                              + `the notebook at ${Math.round(visible.right)} px`);
+            if (kind === 'video' && box.width + 1 < Math.min(el.videoWidth, room.width) - 1)
+                problems.push(`${name}: shown ${Math.round(box.width)} px wide, room for more`);
+        }
+    }
+    return {counts, problems}; }"""
+
+
+@pytest.mark.parametrize("notebook", ALL_NOTEBOOKS)
+def test_everything_fits_a_laptop_window(browser, lab, notebook):
+    """In a 1366 x 768 window with JupyterLab's default layout, after Run All: every image,
+    movie, formula and widget is no wider than the output area (or markdown) that holds it,
+    and that area no wider than the notebook; each widget (controls and picture) fits the
+    visible area, its pictures are not stretched, and no slider label is cut off. Screenshots
+    of every widget and movie go to build/e2e-screens/laptop-*.png for a person to look at."""
     page = open_and_run_all(browser, lab, notebook, viewport=LAPTOP)
+    time.sleep(1)                                   # let MathJax and the movies lay out
     area = page.locator(".jp-NotebookPanel-notebook").first.bounding_box()
+    fit = page.evaluate(FIT)
     boxes = page.locator(".jp-OutputArea-output > .widget-vbox")
-    assert boxes.count() > 0
     for k in range(boxes.count()):
         box = boxes.nth(k)
         box.scroll_into_view_if_needed()
         size = box.bounding_box()
-        box.screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-{k}.png"))
+        box.screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-widget-{k}.png"))
         assert size["height"] <= area["height"] and size["width"] <= area["width"], (size, area)
+    videos = page.locator(".jp-OutputArea-output:has(video)")
+    for k in range(videos.count()):
+        videos.nth(k).scroll_into_view_if_needed()
+        videos.nth(k).screenshot(path=str(SCREENS / f"laptop-{notebook[:2]}-movie-{k}.png"))
     stretched = page.evaluate("""() => [...document.querySelectorAll('.jupyter-widgets img')]
         .filter(i => Math.abs(i.clientWidth - i.naturalWidth) > 1
                   || Math.abs(i.clientHeight - i.naturalHeight) > 1)
@@ -245,6 +326,11 @@ def test_each_widget_fits_a_laptop_window_at_native_size(browser, lab, notebook)
     cut = page.evaluate("""() => [...document.querySelectorAll('.widget-label')]
         .filter(l => l.scrollWidth > l.clientWidth + 1).map(l => l.textContent)""")
     page.close()
+    print(f"{notebook}: checked {fit['counts']}")
+    assert fit["counts"]["img"] > 0, fit["counts"]
+    assert (fit["counts"]["video"] > 0) == (notebook[:2] in MOVIE_NOTEBOOKS), fit["counts"]
+    assert (fit["counts"]["widget"] > 0) == (notebook in WIDGET_NOTEBOOKS), fit["counts"]
+    assert not fit["problems"], fit["problems"][:10]
     assert not stretched, f"widget pictures shown at another size than rendered: {stretched}"
     assert not cut, f"slider labels cut off: {cut}"
 
@@ -275,6 +361,27 @@ def wait_for_output(cell, text, timeout=60.0):
             return shown
         time.sleep(0.5)
     pytest.fail(f"the check never showed {text!r}; it shows: {shown!r}")
+
+
+def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
+    """make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
+    without being marked modified, and no news pop-up covers the notebook."""
+    url, token, folder = lab
+    page = browser.new_page(viewport=LAPTOP)
+    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
+                           state="attached")
+    time.sleep(5)                                  # the news question came a few seconds in
+    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
+    toasts = page.locator(".Toastify__toast").all_inner_texts()
+    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
+    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
+    page.close()
+    log = (folder.parent / "lab.log").read_text(errors="replace")
+    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
+    assert not [t for t in toasts if "news" in t.lower()], toasts
+    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
+    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
 
 
 def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab):
