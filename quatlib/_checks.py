@@ -125,18 +125,34 @@ def broadcast(*named):
 def squared_norm(q):
     """Sum of squares over the last axis, exact to rounding where it lies in the safe range.
 
+    Written out component by component in one fixed order, (w^2 + y^2) + (x^2 + z^2) for a
+    quaternion and (x^2 + z^2) + y^2 for a vector, so that every element is rounded the same way
+    whatever the shape, memory layout or broadcasting of the array it sits in (numpy's einsum
+    and BLAS pick their summation order by layout and size). The orders are the ones numpy's
+    einsum uses for contiguous rows on x86-64, which earlier versions called.
     (Overflow gives infinity without a warning; `safe` then sends the caller to `scaled`.)
     """
-    return np.einsum("...i,...i->...", q, q)
+    return dot(q, q)
 
 
-def squared_norm_fast(q):
-    """The same for the last axis of length 3 or 4, faster on blocks of thousands; numpy warns
-    about overflow here, so call it inside np.errstate(over="ignore")."""
-    return (q * q) @ _ONES[q.shape[-1]]
+def dot(a, b):
+    """a . b over the last axis (of length 3 or 4, or any other), broadcasting, in the fixed
+    order of `squared_norm`; overflow gives infinity without a warning."""
+    n = a.shape[-1]
+    with np.errstate(over="ignore", invalid="ignore"):
+        if n == 4:
+            return ((a[..., 0] * b[..., 0] + a[..., 2] * b[..., 2])
+                    + (a[..., 1] * b[..., 1] + a[..., 3] * b[..., 3]))
+        if n == 3:
+            return (a[..., 0] * b[..., 0] + a[..., 2] * b[..., 2]) + a[..., 1] * b[..., 1]
+        total = a[..., 0] * b[..., 0]
+        for i in range(1, n):
+            total = total + a[..., i] * b[..., i]
+        return total
 
 
-_ONES = {3: np.ones(3), 4: np.ones(4)}
+#: The same; kept for the block formulas that used a faster variant.
+squared_norm_fast = squared_norm
 
 
 def safe(n2):

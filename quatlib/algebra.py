@@ -7,6 +7,7 @@ scalar first, with Hamilton's rules i^2 = j^2 = k^2 = ijk = -1 (so ij = k).
 import numpy as np
 
 from ._blocks import components, fill, in_blocks, one
+from ._checks import dot as _dot
 from ._checks import (as_quaternion, as_real, broadcast, check_result, safe, scaled,
                       squared_norm, unit, vector_length)
 
@@ -126,8 +127,7 @@ def dot(p, q):
     """
     p, q = as_quaternion(p, "p"), as_quaternion(q, "q")
     broadcast(("p", p, 1), ("q", q, 1))
-    with np.errstate(over="ignore", invalid="ignore"):
-        out = np.einsum("...i,...i->...", *np.broadcast_arrays(p, q))
+    out = _dot(p, q)
     return check_result(out, ("p", "q"), "are too large: their dot product", core_ndim=0)
 
 

@@ -9,7 +9,7 @@ eigenvalue of M = sum w_i q_i q_i^T. scipy's `Rotation.mean` computes the same.
 
 import numpy as np
 
-from ._checks import as_quaternion, as_real, unit
+from ._checks import as_quaternion, as_real, broadcast, unit
 from .rotations import NOT_A_ROTATION, canonical
 
 
@@ -43,8 +43,18 @@ def mean(quaternions, weights=None):
         largest = w.max(axis=-1, keepdims=True)
         if np.any(largest == 0):
             raise ValueError("weights are all 0: there is nothing to average")
-        w = np.broadcast_to(w / largest, q.shape[:-1])     # the average ignores their scale
-    m = np.einsum("...n,...ni,...nj->...ij", w, q, q)
+        w = w / largest                                     # the average ignores their scale
+    leading = broadcast(("quaternions", q, 2), ("weights", w, 1))
+    q = np.broadcast_to(q, leading + q.shape[-2:])
+    w = np.broadcast_to(w, leading + (n,))
+    # M = sum_n w_n q_n q_n^T, each entry summed along a contiguous row (numpy's pairwise sum),
+    # so that the rounding does not depend on the batch's layout (einsum's order does).
+    weighted = w[..., np.newaxis] * q
+    m = np.empty(leading + (4, 4))
+    for i in range(4):
+        for j in range(i, 4):
+            m[..., i, j] = m[..., j, i] = np.ascontiguousarray(
+                weighted[..., i] * q[..., j]).sum(axis=-1)
     values, vectors = np.linalg.eigh(m)
     gap = values[..., -1] - values[..., -2]
     if np.any(gap <= 1e-12 * values[..., -1]):

@@ -7,7 +7,7 @@ quaternions of shape (4,) gives a path of shape (len(t), 4).
 import numpy as np
 
 from ._blocks import in_blocks
-from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, squared_norm,
+from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, dot, squared_norm,
                       unit)
 from .algebra import multiply, inverse, exp, log
 
@@ -57,7 +57,7 @@ def _chord(a, b, t):
 
 def _same_hemisphere(a, b):
     """b, or -b where a . b < 0: the representative of b's rotation nearest to a."""
-    return np.where((np.einsum("...i,...i->...", a, b) < 0)[..., np.newaxis], -b, b)
+    return np.where((dot(a, b) < 0)[..., np.newaxis], -b, b)
 
 
 def nlerp(a, b, t, shortest=True):
@@ -137,10 +137,12 @@ def _slerp(out, a, b, t, shortest, names=("a", "b")):
     weight_a = (1.0 - t) * np.sinc((1.0 - t) * theta / np.pi) / sinc_theta
     weight_b = t * np.sinc(t * theta / np.pi) / sinc_theta
     path = weight_a * a + weight_b * b
-    if np.any(theta > np.pi / 2) or np.any((t < 0) | (t > 1)):
-        # The long way near theta = pi divides by a small sin(theta), and extrapolation adds
-        # large weights of opposite signs: restore unit length.
-        path = _unit(path)
+    # The long way near theta = pi divides by a small sin(theta), and extrapolation adds large
+    # weights of opposite signs: there, and only there, restore unit length. Decided element by
+    # element, so that an element's result does not depend on the others in its batch.
+    renormalise = (theta > np.pi / 2) | (t < 0) | (t > 1)
+    if np.any(renormalise):
+        path = np.where(renormalise, _unit(path), path)
     out[...] = path
 
 
@@ -198,7 +200,7 @@ def _keys(keys, fewest):
 
 
 def _align_signs(keys):
-    step_signs = np.where(np.einsum("...i,...i->...", keys[..., 1:, :], keys[..., :-1, :]) < 0,
+    step_signs = np.where(dot(keys[..., 1:, :], keys[..., :-1, :]) < 0,
                           -1.0, 1.0)
     ones = np.ones(keys.shape[:-2] + (1,))
     signs = np.cumprod(np.concatenate([ones, step_signs], axis=-1), axis=-1)

@@ -8,7 +8,7 @@ lessons (forward +x, up +z); an OpenGL camera looks along its -z with +y up.
 
 import numpy as np
 
-from ._checks import as_vector, unit, vector_length
+from ._checks import as_vector, broadcast, unit, vector_length
 from .matrices import from_matrix
 
 
@@ -30,19 +30,30 @@ def look_at(forward, up=(0.0, 0.0, 1.0), *, body_forward=(1.0, 0.0, 0.0), body_u
     array([[0., 1., 0.],
            [0., 0., 1.]])
     """
-    world = _frame(as_vector(forward, "forward"), as_vector(up, "up"), "forward", "up")
-    body = _frame(as_vector(body_forward, "body_forward"), as_vector(body_up, "body_up"),
-                  "body_forward", "body_up")
-    world, body = np.broadcast_arrays(world, body)
-    rotation = world @ np.swapaxes(body, -1, -2)          # takes body's columns onto world's
+    named = [(name, as_vector(v, name)) for name, v in (("forward", forward), ("up", up),
+             ("body_forward", body_forward), ("body_up", body_up))]
+    leading = broadcast(*((name, v, 1) for name, v in named))
+    (_, forward), (_, up), (_, body_forward), (_, body_up) = named
+    world = _frame(forward, up, "forward", "up", leading)
+    body = _frame(body_forward, body_up, "body_forward", "body_up", leading)
+    # rotation = world body^T, which takes body's columns onto world's; written out entry by
+    # entry (matmul's summation order depends on the batch's layout).
+    rotation = np.empty(leading + (3, 3))
+    for i in range(3):
+        for j in range(3):
+            rotation[..., i, j] = ((world[..., i, 0] * body[..., j, 0]
+                                    + world[..., i, 1] * body[..., j, 1])
+                                   + world[..., i, 2] * body[..., j, 2])
     return from_matrix(rotation)
 
 
-def _frame(forward, up, forward_name, up_name):
-    """Columns [f, u, f x u] (..., 3, 3): f along forward, u the unit part of up across f."""
-    f = unit(forward, forward_name, "there is no direction to look along")
-    u = unit(up, up_name, "it must give the up direction")
-    across = u - np.sum(u * f, axis=-1, keepdims=True) * f
+def _frame(forward, up, forward_name, up_name, leading):
+    """Columns [f, u, f x u] (leading + (3, 3)): f along forward, u the unit part of up across f."""
+    f = np.broadcast_to(unit(forward, forward_name, "there is no direction to look along"),
+                        leading + (3,))
+    u = np.broadcast_to(unit(up, up_name, "it must give the up direction"), leading + (3,))
+    along = (u[..., 0] * f[..., 0] + u[..., 1] * f[..., 1]) + u[..., 2] * f[..., 2]
+    across = u - along[..., np.newaxis] * f
     across_length = vector_length(across)
     if np.any(across_length <= 1e-12):
         raise ValueError(f"{forward_name} and {up_name} are parallel (looking straight along "

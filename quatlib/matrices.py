@@ -16,7 +16,7 @@ import numpy as np
 
 from ._blocks import BLOCK, in_blocks, one
 from ._checks import (SAFE_MAX, SAFE_MIN, NotSafe, as_quaternion, as_tolerance, real_array,
-                      finite, require_safe, scaled)
+                      finite, require_safe, scaled, squared_norm)
 
 #: Largest allowed max |M^T M - I| for a matrix to count as a rotation.
 ORTHONORMAL_TOLERANCE = 1e-6
@@ -271,7 +271,7 @@ def _largest_component_first(out, m):
     # Take the row of the largest component.
     largest = np.argmax(np.stack([rows[k][k] for k in range(4)], axis=-1), axis=-1)
     q = np.stack([np.choose(largest, [row[j] for row in rows]) for j in range(4)], axis=-1)
-    q = q / np.sqrt(np.einsum("...i,...i->...", q, q))[..., np.newaxis]
+    q = q / np.sqrt(squared_norm(q))[..., np.newaxis]
     out[...] = np.where(q[..., :1] < 0, -q, q) + 0.0
 
 

@@ -29,7 +29,7 @@ short way. Parameters s outside [t_0, t_{n-1}] are refused (no extrapolation).
 import numpy as np
 
 from ._blocks import components, in_blocks
-from ._checks import as_quaternion, as_real, check_result, squared_norm, unit
+from ._checks import as_quaternion, as_real, check_result, dot, squared_norm, unit
 from .algebra import _exp_block, conjugate, hamilton, log, multiply
 from .interpolation import ANTIPODAL_TOLERANCE, _bounded, _slerp, align_signs, slerp
 from .rotations import NOT_A_ROTATION
@@ -171,9 +171,9 @@ def _arc(a, b, u):
     With d = a . b and the part of b perpendicular to a, p = b - d a (|p| = sin theta),
     the great arc is a cos(u theta) + p sin(u theta) / |p|, theta = atan2(|p|, d).
     """
-    d = np.einsum("...i,...i->...", a, b)
+    d = dot(a, b)
     perpendicular = b - d[..., np.newaxis] * a
-    sine = np.sqrt(np.einsum("...i,...i->...", perpendicular, perpendicular))
+    sine = np.sqrt(squared_norm(perpendicular))
     angle = u * np.arctan2(sine, d)
     ratio = np.sin(angle) / np.where(sine > 0, sine, 1.0)
     return a * np.cos(angle)[..., np.newaxis] + perpendicular * ratio[..., np.newaxis]

@@ -8,7 +8,7 @@ Used to limit how far a joint twists (a forearm, a neck), or to take the roll ou
 
 import numpy as np
 
-from ._checks import as_quaternion, as_vector, unit
+from ._checks import as_quaternion, as_vector, broadcast, unit
 from .algebra import conjugate, multiply
 from .rotations import NOT_A_ROTATION
 
@@ -29,11 +29,14 @@ def swing_twist(q, axis):
     >>> bool(np.allclose(multiply(swing, twist), q)), round(float(swing[3]), 12)
     (True, 0.0)
     """
-    q = unit(as_quaternion(q, "q"), "q", NOT_A_ROTATION)
-    a = unit(as_vector(axis, "axis"), "axis", "a twist needs an axis to turn about")
-    along = np.sum(q[..., 1:] * a, axis=-1)
+    q, a = as_quaternion(q, "q"), as_vector(axis, "axis")
+    leading = broadcast(("q", q, 1), ("axis", a, 1))
+    q = np.broadcast_to(unit(q, "q", NOT_A_ROTATION), leading + (4,))
+    a = np.broadcast_to(unit(a, "axis", "a twist needs an axis to turn about"), leading + (3,))
+    along = (q[..., 1] * a[..., 0] + q[..., 2] * a[..., 1]) + q[..., 3] * a[..., 2]
     twist = np.concatenate([q[..., :1], along[..., np.newaxis] * a], axis=-1)
-    twist_length = np.sqrt(np.sum(twist * twist, axis=-1))
+    w, x, y, z = (twist[..., i] for i in range(4))
+    twist_length = np.sqrt(((w * w + x * x) + y * y) + z * z)
     undetermined = twist_length <= 1e-15
     identity = np.zeros_like(twist)
     identity[..., 0] = 1.0
