@@ -33,6 +33,12 @@ def format_quaternion(q):
     return text
 
 
+def _read_only(array):
+    view = array.view()
+    view.flags.writeable = False
+    return view
+
+
 def _real_number(x):
     """x as a float if it is a real number (not a bool), else None; NaN or inf: ValueError."""
     if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer,
@@ -76,12 +82,13 @@ class Quaternion:
 
     @property
     def w(self):
-        return self.array[..., 0]
+        """The scalar part, a read-only view."""
+        return _read_only(self.array[..., 0])
 
     @property
     def vector(self):
-        """The imaginary part [x, y, z]."""
-        return self.array[..., 1:]
+        """The imaginary part [x, y, z], a read-only view."""
+        return _read_only(self.array[..., 1:])
 
     @property
     def shape(self):
@@ -93,7 +100,9 @@ class Quaternion:
             if copy is False:
                 raise ValueError("converting a Quaternion to another dtype needs a copy")
             return self.array.astype(dtype)
-        return self.array.copy() if copy else self.array
+        # A copy if asked for, else a read-only view: writing into np.asarray(q) must not
+        # change q behind its back.
+        return self.array.copy() if copy else _read_only(self.array)
 
     def _plus_real(self, r):
         return Quaternion(self.array + [r, 0.0, 0.0, 0.0])

@@ -124,8 +124,31 @@ def test_array_copy_is_honoured():
     assert not np.shares_memory(copied, q.array)
     copied[0] = 10.0
     assert q == Quaternion([1.0, 2.0, 3.0, 4.0])
-    assert np.shares_memory(np.asarray(q), q.array)
     assert np.array(q, dtype=np.float32).dtype == np.float32
+
+
+@pytest.mark.parametrize("view", [np.asarray, lambda q: np.array(q, copy=None),
+                                  lambda q: np.array(q, copy=False),
+                                  lambda q: q.w, lambda q: q.vector])
+def test_views_of_a_quaternion_are_read_only_or_copies(view):
+    q = Quaternion([[1.0, 2.0, 3.0, 4.0], [0.5, 0.5, 0.5, 0.5]])
+    array = view(q)
+    if np.shares_memory(array, q.array):
+        assert not array.flags.writeable
+        with pytest.raises(ValueError, match="read-only"):
+            array[..., 0] = 10.0
+    else:
+        array[..., 0] = 10.0
+    assert q == Quaternion([[1.0, 2.0, 3.0, 4.0], [0.5, 0.5, 0.5, 0.5]])
+    # and the operators still work on the object
+    assert (q * q).shape == (2,)
+
+
+def test_np_array_of_a_quaternion_is_a_writable_copy():
+    q = Quaternion([1.0, 2.0, 3.0, 4.0])
+    copied = np.array(q)
+    copied[1] = -7.0
+    assert copied.flags.writeable and q == Quaternion([1.0, 2.0, 3.0, 4.0])
 
 
 def test_quaternion_arrays_that_do_not_broadcast_say_so():
