@@ -176,6 +176,12 @@ def scaled(q, name, why=None):
 
 def unit(q, name, why):
     """q / |q| over the last axis, for every nonzero finite q; exactly zero raises ValueError."""
+    return normalized(q, name, why)
+
+
+def normalized(q, name=None, why=None):
+    """The arithmetic of `unit`, for a kernel whose q is known to be nonzero (with `why`, a zero
+    q still raises ValueError naming `name`)."""
     n2 = squared_norm(q)
     if not safe(n2):
         q, _ = scaled(q, name, why)

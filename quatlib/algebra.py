@@ -34,14 +34,22 @@ def multiply(p, q):
     >>> multiply(j, i)          # ji = -k: the product does not commute
     array([ 0.,  0.,  0., -1.])
     """
-    p, q = as_quaternion(p, "p"), as_quaternion(q, "q")
-    leading = broadcast(("p", p, 1), ("q", q, 1))
+    return _multiply(as_quaternion(p, "p"), as_quaternion(q, "q"))
+
+
+# Kernels: the functions below with a leading underscore take arguments that a public function
+# has already converted and checked (finite float64 arrays of the right shapes), and check
+# nothing about them again; `names` are the caller's names for the errors they can still raise
+# (shapes that do not broadcast, results that overflow).
+
+def _multiply(p, q, names=("p", "q")):
+    leading = broadcast((names[0], p, 1), (names[1], q, 1))
     if p.size == 4 and q.size == 4:
         out = np.array(hamilton(one(p), one(q))).reshape(leading + (4,))
     else:
         with np.errstate(over="ignore", invalid="ignore"):
             out = in_blocks(_product_block, (p, q), (1, 1), (4,), leading)
-    return check_result(out, ("p", "q"), "are too large: their product")
+    return check_result(out, names, "are too large: their product")
 
 
 def hamilton(p, q):
@@ -65,7 +73,11 @@ def conjugate(q):
     >>> conjugate([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
-    return as_quaternion(q) * _CONJUGATE_SIGNS
+    return _conjugate(as_quaternion(q))
+
+
+def _conjugate(q):
+    return q * _CONJUGATE_SIGNS
 
 
 def norm(q):
@@ -80,7 +92,10 @@ def norm(q):
     >>> float(norm([1e200, 0, 0, 0])), float(norm([0, 0, 0, -1e-200]))
     (1e+200, 1e-200)
     """
-    q = as_quaternion(q)
+    return _norm(as_quaternion(q))
+
+
+def _norm(q):
     n2 = squared_norm(q)
     if safe(n2):
         return np.sqrt(n2)
@@ -108,15 +123,18 @@ def inverse(q):
     >>> inverse([0, 2, 0, 0])
     array([ 0. , -0.5, -0. , -0. ])
     """
-    q = as_quaternion(q)
+    return _inverse(as_quaternion(q))
+
+
+def _inverse(q, name="q"):
     n2 = squared_norm(q)
     if safe(n2):
         return q * (_CONJUGATE_SIGNS / n2[..., np.newaxis])
-    q, k = scaled(q, "q", "a zero quaternion has no inverse")
+    q, k = scaled(q, name, "a zero quaternion has no inverse")
     with np.errstate(over="ignore"):
         out = np.ldexp(q * (_CONJUGATE_SIGNS / squared_norm(q)[..., np.newaxis]),
                        -k[..., np.newaxis])
-    return check_result(out, ("q",), "is too small: its inverse")
+    return check_result(out, (name,), "is too small: its inverse")
 
 
 def dot(p, q):
@@ -143,7 +161,10 @@ def exp(q):
     >>> np.round(exp([0, np.pi / 4, 0, 0]), 4)   # 90 degrees about x
     array([0.7071, 0.7071, 0.    , 0.    ])
     """
-    q = as_quaternion(q)
+    return _exp(as_quaternion(q))
+
+
+def _exp(q):
     _require_exp_fits(q)
     with np.errstate(invalid="ignore"):               # cos and sin of |v| = infinity
         out = in_blocks(_exp_block, (q,), (1,), (4,), q.shape[:-1])
@@ -223,7 +244,10 @@ def power(q, t):
     array([[1., 0., 0., 0.],
            [0., 0., 0., 0.]])
     """
-    q, t = as_quaternion(q), as_real(t, "t")
+    return _power(as_quaternion(q), as_real(t, "t"))
+
+
+def _power(q, t):
     leading = broadcast(("q", q, 1), ("t", t, 0))
     zero = ~np.any(q != 0, axis=-1)
     logs = _log(np.where(zero[..., np.newaxis], _IDENTITY, q), "q")

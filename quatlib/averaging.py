@@ -10,7 +10,7 @@ eigenvalue of M = sum w_i q_i q_i^T. scipy's `Rotation.mean` computes the same.
 import numpy as np
 
 from ._checks import as_quaternion, as_real, broadcast, unit
-from .rotations import NOT_A_ROTATION, canonical
+from .rotations import NOT_A_ROTATION, _canonical
 
 
 def mean(quaternions, weights=None):
@@ -60,4 +60,4 @@ def mean(quaternions, weights=None):
     if np.any(gap <= 1e-12 * values[..., -1]):
         raise ValueError("the average is not unique: the two largest eigenvalues of "
                          "sum w q q^T are equal (for example two rotations 180 degrees apart)")
-    return canonical(vectors[..., -1])
+    return _canonical(vectors[..., -1])

@@ -14,8 +14,8 @@ the first and third axes line up (gimbal lock) and only their sum or difference 
 import numpy as np
 
 from ._checks import as_quaternion, as_real, unit
-from .algebra import multiply
-from .rotations import NOT_A_ROTATION, from_axis_angle
+from .algebra import _multiply
+from .rotations import NOT_A_ROTATION, _from_axis_angle
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 GIMBAL_LOCK_TOLERANCE = 1e-7
@@ -56,13 +56,13 @@ def from_euler(seq, angles):
                          f"got shape {angles.shape}")
     q = None
     for n, axis in enumerate(axes):
-        step = from_axis_angle(np.eye(3)[axis], angles[..., n])
+        step = _from_axis_angle(np.eye(3)[axis], angles[..., n])
         if q is None:
             q = step
         elif extrinsic:
-            q = multiply(step, q)      # about a world axis: applied after what came before
+            q = _multiply(step, q)     # about a world axis: applied after what came before
         else:
-            q = multiply(q, step)      # about a body axis: applied before, in world terms
+            q = _multiply(q, step)     # about a body axis: applied before, in world terms
     return q
 
 

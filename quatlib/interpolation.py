@@ -7,9 +7,9 @@ quaternions of shape (4,) gives a path of shape (len(t), 4).
 import numpy as np
 
 from ._blocks import in_blocks
-from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, dot, squared_norm,
-                      unit)
-from .algebra import multiply, inverse, exp, log
+from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, dot, normalized,
+                      squared_norm, unit)
+from .algebra import _exp, _inverse, _log, _multiply
 
 ANTIPODAL_TOLERANCE = 1e-12
 NONZERO_KEYS = "interpolation needs nonzero quaternions"
@@ -81,7 +81,7 @@ def nlerp(a, b, t, shortest=True):
     if np.any(squared_norm(chord) == 0):
         raise ValueError("a and b are antipodal (b = -a) and shortest=False: their chord "
                          "passes through zero at t = 0.5, which has no direction to normalise")
-    return unit(chord, "lerp(a, b, t)", "")
+    return normalized(chord)
 
 
 def slerp(a, b, t, shortest=True):
@@ -109,9 +109,14 @@ def slerp(a, b, t, shortest=True):
     a, b, t = _arguments(a, b, t)
     t = _bounded(t)
     a, b = unit(a, "a", NONZERO_KEYS), unit(b, "b", NONZERO_KEYS)
-    leading = broadcast(("a", a, 1), ("b", b, 1), ("t", t, 0))
-    return in_blocks(lambda out, *block: _slerp(out, *block, shortest), (a, b, t), (1, 1, 0),
-                     (4,), leading)
+    return _slerp_path(a, b, t, shortest)
+
+
+def _slerp_path(a, b, t, shortest, names=("a", "b")):
+    """The kernel of slerp: unit a and b, finite t, broadcasting together."""
+    leading = broadcast((names[0], a, 1), (names[1], b, 1), ("t", t, 0))
+    return in_blocks(lambda out, *block: _slerp(out, *block, shortest, names), (a, b, t),
+                     (1, 1, 0), (4,), leading)
 
 
 def _unit(q):
@@ -227,9 +232,9 @@ def squad_controls(keys):
 
 def _squad_controls(keys):
     middle = keys[..., 1:-1, :]
-    to_previous = log(multiply(inverse(middle), keys[..., :-2, :]))
-    to_next = log(multiply(inverse(middle), keys[..., 2:, :]))
-    controls = multiply(middle, exp(-(to_previous + to_next) / 4.0))
+    to_previous = _log(_multiply(_inverse(middle, "keys"), keys[..., :-2, :]), "keys")
+    to_next = _log(_multiply(_inverse(middle, "keys"), keys[..., 2:, :]), "keys")
+    controls = _multiply(middle, _exp(-(to_previous + to_next) / 4.0))
     return np.concatenate([keys[..., :1, :], controls, keys[..., -1:, :]], axis=-2)
 
 

@@ -9,7 +9,7 @@ lessons (forward +x, up +z); an OpenGL camera looks along its -z with +y up.
 import numpy as np
 
 from ._checks import as_vector, broadcast, unit, vector_length
-from .matrices import from_matrix
+from .matrices import _from_matrix
 
 
 def look_at(forward, up=(0.0, 0.0, 1.0), *, body_forward=(1.0, 0.0, 0.0), body_up=(0.0, 0.0, 1.0)):
@@ -44,7 +44,7 @@ def look_at(forward, up=(0.0, 0.0, 1.0), *, body_forward=(1.0, 0.0, 0.0), body_u
             rotation[..., i, j] = ((world[..., i, 0] * body[..., j, 0]
                                     + world[..., i, 1] * body[..., j, 1])
                                    + world[..., i, 2] * body[..., j, 2])
-    return from_matrix(rotation)
+    return _from_matrix(rotation)
 
 
 def _frame(forward, up, forward_name, up_name, leading):

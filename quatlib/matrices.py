@@ -241,8 +241,14 @@ def from_matrix(m, atol=ORTHONORMAL_TOLERANCE):
     >>> from_matrix(np.diag([1.0, -1.0, -1.0]))          # 180 degrees about x
     array([0., 1., 0., 0.])
     """
-    m, entries = _rotation(m, atol)
-    if entries is not None:
+    return _from_matrix(*_rotation(m, atol))
+
+
+def _from_matrix(m, entries=None):
+    """The kernel of from_matrix, for rotation matrices (..., 3, 3) already checked;
+    `entries` are the nine entries as floats when m is a single matrix (or None)."""
+    if m.size == 9:
+        entries = one(m) if entries is None else entries
         rows = _scaled_rows(entries)
         largest = max(range(4), key=lambda k: rows[k][k])
         row = rows[largest]

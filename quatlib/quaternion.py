@@ -6,7 +6,7 @@ Everything it does is a call to a quatlib function on its `.array` (shape (..., 
 import numpy as np
 
 from . import algebra, rotations, matrices
-from ._checks import as_quaternion, as_real, broadcast
+from ._checks import as_quaternion, as_real, broadcast, check_result, unit
 
 
 def _format_number(x):
@@ -31,6 +31,14 @@ def format_quaternion(q):
         sign, magnitude = ("-", value[1:]) if value.startswith("-") else ("+", value)
         text += f" {sign} {magnitude}{unit}"
     return text
+
+
+def _result(array, what):
+    """A Quaternion around a sum, difference, product or quotient, once it is known to be
+    finite: the operands were, so an infinite entry means the result overflowed float64."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return Quaternion._of(check_result(array, ("the quaternions",),
+                                           f"are too large: {what}"))
 
 
 def _read_only(array):
@@ -76,9 +84,17 @@ class Quaternion:
         self.array = as_quaternion(components, "components").copy()
 
     @classmethod
+    def _of(cls, array):
+        """A Quaternion around a new array that a kernel computed (checked already, owned by
+        nobody else): no second check, no copy."""
+        q = cls.__new__(cls)
+        q.array = array
+        return q
+
+    @classmethod
     def from_axis_angle(cls, axis, angle):
         """The rotation by `angle` radians about `axis` (see quatlib.from_axis_angle)."""
-        return cls(rotations.from_axis_angle(axis, angle))
+        return cls._of(rotations.from_axis_angle(axis, angle))
 
     @property
     def w(self):
@@ -105,7 +121,7 @@ class Quaternion:
         return self.array.copy() if copy else _read_only(self.array)
 
     def _plus_real(self, r):
-        return Quaternion(self.array + [r, 0.0, 0.0, 0.0])
+        return _result(self.array + [r, 0.0, 0.0, 0.0], "the sum")
 
     def _same_shape(self, other):
         broadcast(("the left quaternion", self.array, 1), ("the right one", other.array, 1))
@@ -113,7 +129,7 @@ class Quaternion:
 
     def __add__(self, other):
         if isinstance(other, Quaternion):
-            return Quaternion(self.array + self._same_shape(other))
+            return _result(self.array + self._same_shape(other), "the sum")
         r = _real_number(other)
         return NotImplemented if r is None else self._plus_real(r)
 
@@ -121,7 +137,7 @@ class Quaternion:
 
     def __sub__(self, other):
         if isinstance(other, Quaternion):
-            return Quaternion(self.array - self._same_shape(other))
+            return _result(self.array - self._same_shape(other), "the difference")
         r = _real_number(other)
         return NotImplemented if r is None else self._plus_real(-r)
 
@@ -131,38 +147,40 @@ class Quaternion:
 
     def __mul__(self, other):
         if isinstance(other, Quaternion):
-            return Quaternion(algebra.multiply(self.array, other.array))
+            return Quaternion._of(algebra._multiply(self.array, other.array))
         r = _real_number(other)
-        return NotImplemented if r is None else Quaternion(self.array * r)
+        return NotImplemented if r is None else _result(self.array * r, "the product")
 
     def __rmul__(self, other):
         r = _real_number(other)
-        return NotImplemented if r is None else Quaternion(r * self.array)
+        return NotImplemented if r is None else _result(r * self.array, "the product")
 
     def __truediv__(self, other):
         if isinstance(other, Quaternion):
-            return Quaternion(algebra.multiply(self.array, algebra.inverse(other.array)))
+            return Quaternion._of(algebra._multiply(self.array, algebra._inverse(other.array)))
         r = _real_number(other)
         if r == 0:
             raise ZeroDivisionError("division of a quaternion by the real number 0")
-        return NotImplemented if r is None else Quaternion(self.array / r)
+        return NotImplemented if r is None else _result(self.array / r, "the quotient")
 
     def __rtruediv__(self, other):
         r = _real_number(other)
-        return NotImplemented if r is None else Quaternion(r * algebra.inverse(self.array))
+        return NotImplemented if r is None else _result(r * algebra._inverse(self.array),
+                                                        "the quotient")
 
     def __pow__(self, t):
         r = _real_number(t)
-        return NotImplemented if r is None else Quaternion(algebra.power(self.array, r))
+        return NotImplemented if r is None else Quaternion._of(algebra._power(self.array,
+                                                                              np.asarray(r)))
 
     def __neg__(self):
-        return Quaternion(-self.array)
+        return Quaternion._of(-self.array)
 
     def __invert__(self):
         return self.conjugate()
 
     def __abs__(self):
-        length = algebra.norm(self.array)
+        length = algebra._norm(self.array)
         return float(length) if length.ndim == 0 else length
 
     def __eq__(self, other):
@@ -173,13 +191,14 @@ class Quaternion:
     __hash__ = None
 
     def conjugate(self):
-        return Quaternion(algebra.conjugate(self.array))
+        return Quaternion._of(algebra._conjugate(self.array))
 
     def inverse(self):
-        return Quaternion(algebra.inverse(self.array))
+        return Quaternion._of(algebra._inverse(self.array))
 
     def normalized(self):
-        return Quaternion(algebra.normalize(self.array))
+        return Quaternion._of(unit(self.array, "q",
+                                   "a zero quaternion has no direction to normalise"))
 
     def rotate(self, v):
         """q v q^-1 for vectors v (..., 3)."""

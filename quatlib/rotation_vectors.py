@@ -11,8 +11,8 @@ scipy's `Rotation.from_rotvec` / `as_rotvec` use the same convention.
 import numpy as np
 
 from ._checks import as_quaternion, as_vector, unit
-from .algebra import exp, log
-from .rotations import NOT_A_ROTATION, canonical
+from .algebra import _exp, _log
+from .rotations import NOT_A_ROTATION, _canonical
 
 
 def from_rotation_vector(v):
@@ -26,9 +26,13 @@ def from_rotation_vector(v):
     >>> from_rotation_vector([0, 0, 0])
     array([1., 0., 0., 0.])
     """
-    v = as_vector(v, "v")
+    return _from_rotation_vector(as_vector(v, "v"))
+
+
+def _from_rotation_vector(v):
+    """The kernel of from_rotation_vector, for finite v."""
     half = np.concatenate([np.zeros(v.shape[:-1] + (1,)), 0.5 * v], axis=-1)
-    return exp(half)
+    return _exp(half)
 
 
 def to_rotation_vector(q):
@@ -43,5 +47,9 @@ def to_rotation_vector(q):
     >>> np.round(to_rotation_vector([-np.sqrt(0.5), 0, 0, -np.sqrt(0.5)]), 4)  # -q: the same
     array([0.    , 0.    , 1.5708])
     """
-    q = unit(as_quaternion(q, "q"), "q", NOT_A_ROTATION)
-    return 2.0 * log(canonical(q))[..., 1:]
+    return _to_rotation_vector(unit(as_quaternion(q, "q"), "q", NOT_A_ROTATION))
+
+
+def _to_rotation_vector(q, name="q"):
+    """The kernel of to_rotation_vector, for unit q."""
+    return 2.0 * _log(_canonical(q), name)[..., 1:]

@@ -56,7 +56,11 @@ def from_axis_angle(axis, angle):
     """
     axis, angle = as_vector(axis, "axis"), as_real(angle, "angle")
     broadcast(("axis", axis, 1), ("angle", angle, 0))
-    unit_axis = unit(axis, "axis", "a rotation needs a nonzero axis")
+    return _from_axis_angle(unit(axis, "axis", "a rotation needs a nonzero axis"), angle)
+
+
+def _from_axis_angle(unit_axis, angle):
+    """The kernel of from_axis_angle, for a unit axis and a finite angle that broadcast."""
     half = 0.5 * angle
     vector = np.sin(half)[..., np.newaxis] * unit_axis
     scalar = np.broadcast_to(np.cos(half), vector.shape[:-1])

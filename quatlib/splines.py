@@ -29,11 +29,12 @@ short way. Parameters s outside [t_0, t_{n-1}] are refused (no extrapolation).
 import numpy as np
 
 from ._blocks import components, in_blocks
-from ._checks import as_quaternion, as_real, check_result, dot, squared_norm, unit
-from .algebra import _exp_block, conjugate, hamilton, log, multiply
-from .interpolation import ANTIPODAL_TOLERANCE, _bounded, _slerp, align_signs, slerp
+from ._checks import (as_quaternion, as_real, check_result, dot, normalized, squared_norm,
+                      unit)
+from .algebra import _conjugate, _exp_block, _log, _multiply, hamilton
+from .interpolation import ANTIPODAL_TOLERANCE, _align_signs, _bounded, _slerp, _slerp_path
 from .rotations import NOT_A_ROTATION
-from .rotation_vectors import from_rotation_vector, to_rotation_vector
+from .rotation_vectors import _from_rotation_vector, _to_rotation_vector
 
 
 def bezier(controls, t):
@@ -43,6 +44,7 @@ def bezier(controls, t):
     given (every slerp is ``shortest=False``); `t` (any shape) runs from 0 (the first control)
     to 1 (the last). Returns t.shape + (4,). With two controls it is slerp.
 
+    >>> from quatlib import slerp
     >>> a, b = [1, 0, 0, 0], [np.sqrt(0.5), 0, 0, np.sqrt(0.5)]
     >>> bool(np.allclose(bezier([a, b], 0.3), slerp(a, b, 0.3)))
     True
@@ -76,7 +78,9 @@ def catmull_rom(keys, s, times=None):
     array([[0.9239, 0.    , 0.    , 0.3827],
            [0.3827, 0.    , 0.    , 0.9239]])
     """
-    return kochanek_bartels(keys, s, times=times)
+    keys, times, s = _spline_arguments(keys, s, times)
+    zeros = np.zeros(len(times))
+    return _evaluate(segment_controls(keys, times, zeros, zeros, zeros), times, s)
 
 
 def kochanek_bartels(keys, s, tension=0.0, continuity=0.0, bias=0.0, times=None):
@@ -91,18 +95,23 @@ def kochanek_bartels(keys, s, tension=0.0, continuity=0.0, bias=0.0, times=None)
     >>> bool(np.allclose(kochanek_bartels(keys, 0.7), catmull_rom(keys, 0.7)))
     True
     """
-    keys = align_signs(_unit_keys(keys, "keys"))
-    n = keys.shape[0]
-    times = _key_times(times, n)
+    keys, times, s = _spline_arguments(keys, s, times)
+    tcb = [_per_key(value, name, len(times)) for value, name in
+           ((tension, "tension"), (continuity, "continuity"), (bias, "bias"))]
+    controls = segment_controls(keys, times, *tcb)
+    return _evaluate(controls, times, s)
+
+
+def _spline_arguments(keys, s, times):
+    """keys (unit, sign-consistent), times and s of a spline, each checked once."""
+    keys = _align_signs(_unit_keys(keys, "keys"))
+    times = _key_times(times, keys.shape[0])
     s = as_real(s, "s")
     outside = ~((s >= times[0]) & (s <= times[-1]))
     if np.any(outside):
         raise ValueError(f"s must lie in [{times[0]:g}, {times[-1]:g}] (the key times); "
                          f"got {s[outside].flat[0]!r}")
-    tcb = [_per_key(value, name, n) for value, name in
-           ((tension, "tension"), (continuity, "continuity"), (bias, "bias"))]
-    controls = segment_controls(keys, times, *tcb)
-    return _evaluate(controls, times, s)
+    return keys, times, s
 
 
 def segment_controls(keys, times, tension=0.0, continuity=0.0, bias=0.0):
@@ -116,10 +125,11 @@ def segment_controls(keys, times, tension=0.0, continuity=0.0, bias=0.0):
     controls = np.empty((n - 1, 4, 4))
     controls[:, 0], controls[:, 3] = keys[:-1], keys[1:]
     if n == 2:
-        controls[0, 1] = slerp(keys[0], keys[1], 1 / 3, shortest=False)
-        controls[0, 2] = slerp(keys[0], keys[1], 2 / 3, shortest=False)
+        controls[0, 1:3] = _slerp_path(keys[0], keys[1], np.array([1 / 3, 2 / 3]), False,
+                                       ("keys", "keys"))
         return controls
-    rates = to_rotation_vector(multiply(keys[1:], conjugate(keys[:-1]))) / durations[:, None]
+    chords = normalized(_multiply(keys[1:], _conjugate(keys[:-1])))
+    rates = _to_rotation_vector(chords, "keys") / durations[:, None]
     before, after = durations[:-1, None], durations[1:, None]       # D_{i-1}, D_i at keys 1..n-2
     r_in, r_out = rates[:-1], rates[1:]
     t, c, b = (np.asarray(x)[1:-1, None] for x in (tension, continuity, bias))
@@ -130,17 +140,21 @@ def segment_controls(keys, times, tension=0.0, continuity=0.0, bias=0.0):
     too_large = ("tension", "continuity", "bias")
     check_result(np.stack([leaving, arriving]), too_large, "are too large: a tangent")
     # segment i leaves interior key i (i = 1..n-2) and arrives at interior key i + 1 (0..n-3)
-    controls[1:, 1] = multiply(from_rotation_vector(leaving * after / 3), keys[1:-1])
-    controls[:-1, 2] = multiply(from_rotation_vector(-arriving * before / 3), keys[1:-1])
-    controls[0, 1] = slerp(keys[0], controls[0, 2], 0.5, shortest=False)       # natural ends
-    controls[-1, 2] = slerp(controls[-1, 1], keys[-1], 0.5, shortest=False)
+    controls[1:, 1] = _multiply(_from_rotation_vector(leaving * after / 3), keys[1:-1])
+    controls[:-1, 2] = _multiply(_from_rotation_vector(-arriving * before / 3), keys[1:-1])
+    # natural ends (the inner controls are products of unit quaternions: normalised first)
+    half = np.array(0.5)
+    controls[0, 1] = _slerp_path(keys[0], normalized(controls[0, 2]), half, False,
+                                 ("keys", "a control"))
+    controls[-1, 2] = _slerp_path(normalized(controls[-1, 1]), keys[-1], half, False,
+                                  ("a control", "keys"))
     return controls
 
 
 def _evaluate(controls, times, s):
     """De Casteljau on each point's segment. The first level's slerps are c_k (c_k^-1 c_k+1)^u
     with the logarithms computed once per segment; the two later levels use `_arc`."""
-    first = log(multiply(conjugate(controls[:, :-1]), controls[:, 1:]))       # (n-1, 3, 4)
+    first = _log(_multiply(_conjugate(controls[:, :-1]), controls[:, 1:]), "keys")   # (n-1, 3, 4)
     last = len(times) - 2
 
     def segments(out, s):

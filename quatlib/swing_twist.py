@@ -9,7 +9,7 @@ Used to limit how far a joint twists (a forearm, a neck), or to take the roll ou
 import numpy as np
 
 from ._checks import as_quaternion, as_vector, broadcast, unit
-from .algebra import conjugate, multiply
+from .algebra import _conjugate, _multiply
 from .rotations import NOT_A_ROTATION
 
 
@@ -26,6 +26,7 @@ def swing_twist(q, axis):
     >>> swing, twist = swing_twist(q, [0, 0, 1])
     >>> np.round(twist, 4)                                  # about z
     array([0.7071, 0.    , 0.    , 0.7071])
+    >>> from quatlib import multiply
     >>> bool(np.allclose(multiply(swing, twist), q)), round(float(swing[3]), 12)
     (True, 0.0)
     """
@@ -42,5 +43,5 @@ def swing_twist(q, axis):
     identity[..., 0] = 1.0
     twist = np.where(undetermined[..., np.newaxis], identity,
                      twist / np.where(undetermined, 1.0, twist_length)[..., np.newaxis])
-    swing = multiply(q, conjugate(twist))
+    swing = _multiply(q, _conjugate(twist))
     return swing, twist

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from ._checks import as_quaternion, as_real, as_vector, check_result, unit
-from .algebra import multiply, conjugate, normalize
-from .rotation_vectors import from_rotation_vector, to_rotation_vector
+from ._checks import as_quaternion, as_real, as_vector, check_result, normalized, unit
+from .algebra import _conjugate, _multiply
+from .rotation_vectors import _from_rotation_vector, _to_rotation_vector
 from .rotations import NOT_A_ROTATION
 
 
@@ -43,9 +43,9 @@ def angular_velocity(qs, times):
         spans = times[after] - times[before]
     if not np.isfinite(spans).all():
         raise ValueError("times are too far apart: their differences overflow float64")
-    relative = multiply(qs[..., after, :], conjugate(qs[..., before, :]))
+    relative = normalized(_multiply(qs[..., after, :], _conjugate(qs[..., before, :])))
     with np.errstate(over="ignore"):
-        rates = to_rotation_vector(relative) / spans[:, np.newaxis]
+        rates = _to_rotation_vector(relative, "qs") / spans[:, np.newaxis]
     return check_result(rates, ("qs", "times"), "change too fast: the angular velocity")
 
 
@@ -87,17 +87,17 @@ def integrate_angular_velocity(q0, omega, dt, frame="world"):
         raise ValueError(f"dt must not be negative; smallest is {dt.min():.3g}")
     with np.errstate(over="ignore"):
         turns = omega * np.reshape(dt, (-1, 1) if dt.ndim else ())
-    steps = from_rotation_vector(check_result(turns, ("omega", "dt"), "are too large: omega dt"))
+    steps = _from_rotation_vector(check_result(turns, ("omega", "dt"), "are too large: omega dt"))
     # prefix[k] = the turn from the start to after step k, built by doubling (Hillis-Steele).
     prefix = steps
     shift = 1
     while shift < n:
         earlier, later = prefix[..., :-shift, :], prefix[..., shift:, :]
-        combined = multiply(later, earlier) if frame == "world" else multiply(earlier, later)
+        combined = _multiply(later, earlier) if frame == "world" else _multiply(earlier, later)
         prefix = np.concatenate([prefix[..., :shift, :], combined], axis=-2)
         shift *= 2
     leading = np.broadcast_shapes(q0.shape[:-1], prefix.shape[:-2])
     prefix = np.broadcast_to(prefix, leading + prefix.shape[-2:])
     q0 = np.broadcast_to(q0[..., np.newaxis, :], leading + (1, 4))
-    path = multiply(prefix, q0) if frame == "world" else multiply(q0, prefix)
-    return np.concatenate([q0, normalize(path)], axis=-2)
+    path = _multiply(prefix, q0) if frame == "world" else _multiply(q0, prefix)
+    return np.concatenate([q0, normalized(path)], axis=-2)
