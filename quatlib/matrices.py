@@ -14,29 +14,12 @@ import threading
 
 import numpy as np
 
-from ._blocks import BLOCK, in_blocks, one
+from ._blocks import in_blocks, one
 from ._checks import (SAFE_MAX, SAFE_MIN, NotSafe, as_quaternion, as_tolerance, real_array,
-                      finite, require_safe, scaled, squared_norm)
+                      finite, scaled, squared_norm)
 
 #: Largest allowed max |M^T M - I| for a matrix to count as a rotation.
 ORTHONORMAL_TOLERANCE = 1e-6
-
-#: The nine entries of M, row by row, from 1 and the nine numbers of `_products`, of which
-#: each entry takes exactly two, so it is rounded exactly as the formula of `to_matrix` is.
-_LINEAR = np.array([
-    # m00 m01 m02 m10 m11 m12 m20 m21 m22
-    [1, 0, 0, 0, 1, 0, 0, 0, 1],       # 1
-    [0, 0, 0, 0, 0, -1, 0, 1, 0],      # s w x
-    [0, 0, 1, 0, 0, 0, -1, 0, 0],      # s w y
-    [0, -1, 0, 1, 0, 0, 0, 0, 0],      # s w z
-    [0, 1, 0, 1, 0, 0, 0, 0, 0],       # s x y
-    [0, 0, 1, 0, 0, 0, 1, 0, 0],       # s x z
-    [0, 0, 0, 0, 0, 1, 0, 1, 0],       # s y z
-    [-1, 0, 0, 0, 0, 0, 0, 0, 0],      # s (y^2 + z^2)
-    [0, 0, 0, 0, -1, 0, 0, 0, 0],      # s (x^2 + z^2)
-    [0, 0, 0, 0, 0, 0, 0, 0, -1],      # s (x^2 + y^2)
-], dtype=np.float64)
-
 
 def to_matrix(q):
     """Rotation matrix (..., 3, 3) of q, for column vectors. No trigonometry is involved::
@@ -46,10 +29,9 @@ def to_matrix(q):
          [2(xz - wy),        2(yz + wx),        1 - 2(x^2 + y^2)]]
 
     q need not be unit length (2 is replaced by s = 2/|q|^2); a zero q raises ValueError.
-    Each entry is the sum or difference of two of the numbers 1, s wx, s wy, s wz, s xy, s xz,
-    s yz, s (y^2 + z^2), s (x^2 + z^2), s (x^2 + y^2); for many quaternions the nine entries
-    are then one small matrix product of those ten with a fixed table of 0 and +-1 (`_LINEAR`),
-    which numpy hands to BLAS and which writes the matrices in place.
+    Each entry is computed as 1 minus a sum, or as a sum or difference, of the nine numbers
+    w (s x), w (s y), w (s z), x (s y), x (s z), y (s z), x (s x), y (s y), z (s z), rounded
+    in the same order for one quaternion (plain floats) and for many (numpy, in blocks).
 
     >>> np.round(to_matrix([np.sqrt(0.5), 0, 0, np.sqrt(0.5)]), 12) + 0.0   # 90 deg about z
     array([[ 0., -1.,  0.],
@@ -59,30 +41,60 @@ def to_matrix(q):
     # NaN or infinity in q makes |q|^2 NaN or infinite, which the blocks' check of |q|^2
     # catches: the finite check is done only then, instead of once more over all of q.
     q = as_quaternion(q, check_finite=False)
-    if q.size == 4:
-        w, x, y, z = one(q)
-        n2 = (w * w + y * y) + (x * x + z * z)     # summed in the order numpy's einsum uses
-        if SAFE_MIN <= n2 <= SAFE_MAX:
-            return (np.array(_products((w, x, y, z), 2.0 / n2)) @ _LINEAR).reshape(
-                q.shape[:-1] + (3, 3))
+    if q.size <= 4 * FEW:
+        few = _few(q)
+        if few is not None:
+            return few
     flat = q.reshape(-1, 4)
+    out = np.empty((flat.shape[0], 9))
     block = _thread_block()
     try:
-        with np.errstate(over="ignore", invalid="ignore"):
-            out = in_blocks(block, (flat,), (1,), (9,), flat.shape[:-1])
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            _all_blocks(block, out, flat)
     except NotSafe:                        # |q| < 1e-150 or > 1e150 somewhere, zero, or NaN
         flat = scaled(finite(q, "q"), "q", "a zero quaternion is not a rotation")[0].reshape(-1, 4)
-        out = in_blocks(block, (flat,), (1,), (9,), flat.shape[:-1])
+        _all_blocks(block, out, flat)
     return out.reshape(q.shape[:-1] + (3, 3))
 
 
-def _products(q, s):
-    """1 and the nine numbers M is made of, for q = (w, x, y, z) given as numbers or arrays."""
+#: Up to this many quaternions, to_matrix computes with plain Python floats (about 1.5 us each
+#: here), which beats a dozen numpy calls of about 1 to 2 us each (see README, Speed).
+FEW = 24
+
+
+def _few(q):
+    """to_matrix of a few quaternions with plain floats, or None if one of them is outside the
+    safe range (zero, tiny, huge, NaN or infinite): the blocks handle those."""
+    entries = []
+    for w, x, y, z in q.reshape(-1, 4).tolist():
+        n2 = (w * w + y * y) + (x * x + z * z)     # summed in the order of squared_norm
+        if not SAFE_MIN <= n2 <= SAFE_MAX:
+            return None
+        entries.append(_entries_of_one((w, x, y, z), 2.0 / n2))
+    return np.array(entries).reshape(q.shape[:-1] + (3, 3))
+
+
+def _all_blocks(block, out, flat):
+    for start in range(0, flat.shape[0], MATRIX_BLOCK):
+        block(out[start:start + MATRIX_BLOCK], flat[start:start + MATRIX_BLOCK])
+
+
+def _entries_of_one(q, s):
+    """The nine entries of M, row by row, for one q = (w, x, y, z) as floats and s = 2/|q|^2,
+    rounded exactly as `_matrix_block` rounds them."""
     w, x, y, z = q
     sx, sy, sz = s * x, s * y, s * z
+    wx, wy, wz = w * sx, w * sy, w * sz
+    xy, xz, yz = x * sy, x * sz, y * sz
     xx, yy, zz = x * sx, y * sy, z * sz
-    return 1.0, w * sx, w * sy, w * sz, x * sy, x * sz, y * sz, yy + zz, xx + zz, xx + yy
+    return (1.0 - (yy + zz), xy - wz, xz + wy,
+            xy + wz, 1.0 - (xx + zz), yz - wx,
+            xz - wy, yz + wx, 1.0 - (xx + yy))
 
+
+#: Quaternions per block of to_matrix: its work arrays (21 rows of this many numbers, 0.7 MB)
+#: and a block of output (0.3 MB) stay in the CPU's cache.
+MATRIX_BLOCK = 4096
 
 #: Each thread's block formula of to_matrix, made on its first call and reused by all later
 #: ones (see `_matrix_block`).
@@ -90,56 +102,68 @@ _per_thread = threading.local()
 
 
 def _thread_block():
-    if not hasattr(_per_thread, "block"):
-        _per_thread.block = _matrix_block(BLOCK)
-    return _per_thread.block
+    try:
+        return _per_thread.block
+    except AttributeError:
+        _per_thread.block = _matrix_block(MATRIX_BLOCK)
+        return _per_thread.block
 
 
 def _matrix_block(size):
     """The block formula of to_matrix for blocks of up to `size` quaternions.
 
-    It computes the same ten numbers as `_products`, with the same roundings, each written
-    straight into its row of `numbers` (10, n), and ends with one matrix product into the
-    block of the output. Its work arrays (17 rows of `size`, about 0.5 MB) are made once and
-    kept: freshly allocated memory, which the allocator hands back to the system when it is
-    freed, costs a page fault per 4 kB on first write, as much as the arithmetic on it
-    (scipy's compiled loop needs no work arrays at all).
+    The quaternions are copied into four contiguous rows w, x, y, z; every step after that is
+    one numpy call over one to twelve whole rows (15 calls a block), ending with five calls that
+    write the nine entries straight into the block of the output (no matrix product: BLAS picks
+    its own threads and kernels by size, and there is nothing left to sum). The work arrays
+    (about 0.7 MB) are made once and kept: freshly allocated memory, which the allocator hands
+    back to the system when it is freed, costs a page fault per 4 kB on first write, as much as
+    the arithmetic on it.
     """
-    numbers = np.empty((10, size))
-    numbers[0] = 1.0
-    columns, work = np.empty((4, size)), np.empty((3, size))
+    columns = np.empty((4, size))          # w, x, y, z
+    squares = np.empty((4, size))          # w^2 + y^2, x^2 + z^2, then |q|^2 and s = 2 / |q|^2
+    scaled_xyz = np.empty((3, size))       # s x, s y, s z
+    products = np.empty((4, 3, size))      # c (s d) for c in w, x, y, z and d in x, y, z
+    sums = np.empty((3, size))             # s (y^2 + z^2), s (x^2 + z^2), s (x^2 + y^2)
+    views = {}
+
+    def views_of(n):
+        """The slices of the work arrays that a block of n quaternions uses (kept for the full
+        block size and the last size seen: making them costs about as much as a numpy call)."""
+        if n not in views:
+            if len(views) > 1:
+                views.pop(next(k for k in views if k != size))
+            c, sq, sxyz = columns[:, :n], squares[:, :n], scaled_xyz[:, :n]
+            p, sm = products[:, :, :n], sums[:, :n]
+            r = p.reshape(12, n)       # row 3 i + j: c_i (s d_j); wx 0, wy 1, wz 2, xx 3, xy 4,
+            views[n] = (            # xz 5, yy 7, yz 8, zz 11
+                c, sq, sq[0:2], sq[2:4], sq[0], sq[1], sq[2], sq[3], sq[2:4], c[1:4], sxyz,
+                c[:, np.newaxis], sxyz[np.newaxis], p, r[7:2:-4], r[11], sm[0:2], r[3], r[7],
+                sm[2], sm, r[4:9:4], r[2::-2], r[5], r[1])
+        return views[n]
 
     def block(out, q):
-        n = len(q)
-        row, (t0, t1, t2) = numbers[:, :n], work[:, :n]
-        np.copyto(columns[:, :n], q.T)            # contiguous rows: faster than strided columns
-        w, x, y, z = columns[:, :n]
-        np.multiply(w, w, out=t0)                 # |q|^2 = (w^2 + y^2) + (x^2 + z^2), summed
-        np.multiply(y, y, out=t1)                 # in the order squared_norm sums
-        t0 += t1
-        np.multiply(x, x, out=t1)
-        np.multiply(z, z, out=t2)
-        t1 += t2
-        t0 += t1
-        require_safe(t0)
-        np.divide(2.0, t0, out=t0)                # t0 = s
-        np.multiply(t0, x, out=t1)                # t1 = s x
-        np.multiply(w, t1, out=row[1])            # w (s x)
-        np.multiply(x, t1, out=t2)                # t2 = x (s x)
-        np.multiply(t0, y, out=t1)                # t1 = s y
-        np.multiply(w, t1, out=row[2])            # w (s y)
-        np.multiply(x, t1, out=row[4])            # x (s y)
-        np.multiply(y, t1, out=t1)                # t1 = y (s y)
-        np.add(t2, t1, out=row[9])                # s (x^2 + y^2)
-        sz = row[8]                               # row 8 holds s z until it is needed
-        np.multiply(t0, z, out=sz)
-        np.multiply(w, sz, out=row[3])            # w (s z)
-        np.multiply(x, sz, out=row[5])            # x (s z)
-        np.multiply(y, sz, out=row[6])            # y (s z)
-        np.multiply(z, sz, out=sz)                # z (s z)
-        np.add(t1, sz, out=row[7])                # s (y^2 + z^2)
-        np.add(t2, sz, out=row[8])                # s (x^2 + z^2)
-        np.matmul(row.T, _LINEAR, out=out)
+        (c, sq, sq01, sq23, sq0, sq1, n2, s, n2_and_s, xyz, sxyz, c_column, sxyz_row, p,
+         yy_xx, zz, sums01, xx, yy, sum2, all_sums, xy_yz, wz_wx, xz, wy) = views_of(len(q))
+        np.copyto(c, q.T)                             # contiguous rows, not strided columns
+        np.multiply(c, c, out=sq)
+        np.add(sq01, sq23, out=sq01)                  # w^2 + y^2, x^2 + z^2
+        np.add(sq0, sq1, out=n2)                      # |q|^2, in the order of squared_norm
+        np.divide(2.0, n2, out=s)                     # s
+        # |q|^2 <= 2^1000 and s <= 2^1000 (|q|^2 >= 2^-999), else NotSafe (NaN included):
+        # one reduction instead of a min and a max.
+        if not n2_and_s.max() <= SAFE_MAX:
+            raise NotSafe
+        np.multiply(xyz, s, out=sxyz)                 # s x, s y, s z
+        np.multiply(c_column, sxyz_row, out=p)        # all twelve c (s d), nine of them used
+        np.add(yy_xx, zz, out=sums01)                 # yy + zz, xx + zz
+        np.add(xx, yy, out=sum2)                      # xx + yy
+        m = out.T                                     # (9, n): row k is entry k of each matrix
+        np.subtract(1.0, all_sums, out=m[0::4])       # m00, m11, m22
+        np.subtract(xy_yz, wz_wx, out=m[1:6:4])       # m01 = xy - wz, m12 = yz - wx
+        np.add(xy_yz, wz_wx, out=m[3:8:4])            # m10 = xy + wz, m21 = yz + wx
+        np.subtract(xz, wy, out=m[6])                 # m20 = xz - wy
+        np.add(xz, wy, out=m[2])                      # m02 = xz + wy
 
     return block
 
