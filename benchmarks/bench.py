@@ -9,11 +9,15 @@ rounds in which the libraries take turns, a round calling each as many times as 
 20 ms (once for large inputs). "floor"
 is np.add of two (N, 4) arrays: about the cheapest thing numpy can do with that much memory;
 quatlib's multiple of it says how far each operation is from being purely memory-bound.
+"matrix floor" is the memory floor of to_matrix: one numpy call that reads the 4 numbers of
+each quaternion and writes 9 into a new (N, 9) array (np.concatenate([q, q, q[:, :1]])),
+which any to_matrix that returns a new array must at least do.
 
 A ratio peer / quatlib above 1 means quatlib is faster. The run ends with the ratios of every
 operation at every size, and lists any (operation, size, peer) where quatlib is slower.
 
-Usage: python benchmarks/bench.py [--sizes 1,1e3,...] [--json FILE] [--markdown]
+Usage: python benchmarks/bench.py [--sizes 1,1e3,...] [--ops to_matrix,...] [--json FILE]
+       [--markdown]
        python benchmarks/bench.py --spread FILE [FILE ...]   (min and max ratios over runs)
 """
 
@@ -27,7 +31,7 @@ import numpy as np
 
 import quatlib
 
-SIZES = [1, 1_000, 10_000, 100_000, 200_000, 1_000_000]
+SIZES = [1, 10, 100, 1_000, 10_000, 100_000, 200_000, 1_000_000]
 REPEATS = 7
 KEYS = 64
 REPEAT_SECONDS = 0.02
@@ -79,6 +83,12 @@ def inputs(n, rng):
         "s": np.sort(rng.uniform(0, KEYS - 1, size=(n,))).reshape(shape),
         "floor": rng.normal(size=(n, 4)),
     }
+
+
+FLOORS = {
+    "floor": lambda d: np.add(d["floor"], d["floor"]),
+    "matrix floor": lambda d: np.concatenate([d["q"], d["q"], d["q"][..., :1]], axis=-1),
+}
 
 
 def quatlib_ops():
@@ -186,16 +196,18 @@ def peers():
     return found, versions
 
 
-def measure(sizes):
-    """{size: {"floor": ms, op: {library: ms}}}, timing every library on every operation."""
+def measure(sizes, ops=None):
+    """{size: {"floor": ms, "matrix floor": ms, op: {library: ms}}}, timing every library on
+    every operation (or on `ops` only)."""
     others, versions = peers()
     libraries = {"quatlib": quatlib_ops(), **others}
     results, too_slow = {}, set()
     for n in sizes:
         data = inputs(n, np.random.default_rng(0))
-        row = {"floor": best_times({"floor": lambda d: np.add(d["floor"], d["floor"])},
-                                   data)["floor"]}
+        row = best_times(FLOORS, data)
         for op in libraries["quatlib"]:
+            if ops is not None and op not in ops:
+                continue
             functions = {library: ops[op] for library, ops in libraries.items()
                          if op in ops and (library, op) not in too_slow}
             row[op] = best_times(functions, data)
@@ -227,18 +239,19 @@ def report(run, markdown=False):
     results = {int(n): row for n, row in run["results"].items()}
     libraries = ["scipy", "rowan", "numpy-quaternion"]
     libraries = [lib for lib in libraries if any(lib in row[op] for row in results.values()
-                                                 for op in row if op != "floor")]
+                                                 for op in row if op not in FLOORS)]
     print(f"machine: {run['machine']}")
     print("peers: " + ", ".join(f"{k} {v}" for k, v in run["versions"].items()))
     print(f"best of {REPEATS} repeats; a ratio above 1 means quatlib is faster.\n")
     for n, row in results.items():
         print(f"N = {n:,}" + (" (one call on a single quaternion)" if n == 1 else "")
-              + f"; floor (np.add of two (N, 4) arrays) = {row['floor']:.3g} ms")
+              + f"; floor (np.add of two (N, 4) arrays) = {row['floor']:.3g} ms"
+              + f"; matrix floor = {row['matrix floor']:.3g} ms")
         header = ["operation", "quatlib ms", "x floor"] + [f"{lib} ms" for lib in libraries] + \
                  [f"{lib} / quatlib" for lib in libraries]
         rows = []
         for op, times in row.items():
-            if op == "floor":
+            if op in FLOORS:
                 continue
             r = ratios(row, op)
             rows.append([op, f"{times['quatlib']:.4g}", f"{times['quatlib'] / row['floor']:.0f}"]
@@ -251,7 +264,7 @@ def report(run, markdown=False):
 def print_ratio_summary(runs, markdown=False):
     """Ratios vs the REQUIRED peers, operation x size; with several runs, min-max over them."""
     sizes = sorted({int(n) for run in runs for n in run["results"]})
-    ops = [op for op in runs[0]["results"][next(iter(runs[0]["results"]))] if op != "floor"]
+    ops = [op for op in runs[0]["results"][next(iter(runs[0]["results"]))] if op not in FLOORS]
     slower = []
     for peer in REQUIRED:
         rows = []
@@ -274,6 +287,28 @@ def print_ratio_summary(runs, markdown=False):
         print(title)
         print(table(["operation"] + [f"N = {n:,}" for n in sizes], rows, markdown) + "\n")
     print("quatlib slower than scipy or rowan: " + ("; ".join(slower) if slower else "nowhere"))
+    if "to_matrix" in ops:
+        print_to_matrix_spread(runs, sizes, markdown)
+
+
+def print_to_matrix_spread(runs, sizes, markdown=False):
+    """to_matrix's times (best and worst of the runs' best-of-REPEATS) against scipy and the
+    matrix floor, and quatlib / matrix floor."""
+    def cell(values, unit=1e3):
+        low, high = min(values), max(values)
+        return f"{low * unit:.3g}" if len(values) == 1 else f"{low * unit:.3g}-{high * unit:.3g}"
+
+    rows = []
+    for n in sizes:
+        got = [run["results"][n if n in run["results"] else str(n)] for run in runs]
+        ours = [r["to_matrix"]["quatlib"] for r in got]
+        theirs = [r["to_matrix"]["scipy"] for r in got if "scipy" in r["to_matrix"]]
+        floor = [r["matrix floor"] for r in got]
+        rows.append([f"{n:,}", cell(ours), cell(theirs) if theirs else "n/a", cell(floor),
+                     cell([r["to_matrix"]["quatlib"] / r["matrix floor"] for r in got], 1)])
+    print(f"\nto_matrix, microseconds per call (lowest-highest over {len(runs)} runs)")
+    print(table(["N", "quatlib us", "scipy us", "matrix floor us", "quatlib / floor"], rows,
+                markdown))
 
 
 def main(argv):
@@ -290,7 +325,10 @@ def main(argv):
     sizes = SIZES
     if "--sizes" in argv:
         sizes = [int(float(s)) for s in argv[argv.index("--sizes") + 1].split(",")]
-    run = measure(sizes)
+    ops = None
+    if "--ops" in argv:
+        ops = argv[argv.index("--ops") + 1].split(",")
+    run = measure(sizes, ops)
     if "--json" in argv:
         with open(argv[argv.index("--json") + 1], "w") as f:
             json.dump(run, f, indent=1)

@@ -92,13 +92,13 @@ def test_the_benchmark_times_every_required_size_and_shared_operation():
         import bench
     finally:
         sys.path.pop(0)
-    assert bench.SIZES == [1, 1_000, 10_000, 100_000, 200_000, 1_000_000]
+    assert bench.SIZES == [1, 10, 100, 1_000, 10_000, 100_000, 200_000, 1_000_000]
     assert set(bench.REQUIRED) == {"scipy", "rowan"}
     bench.REPEATS, bench.REPEAT_SECONDS = 1, 1e-4     # a smoke run: every path executes once
     run = bench.measure([1, 3])
     for n in (1, 3):
         row = run["results"][n]
-        assert set(row) == {"floor"} | set(bench.quatlib_ops())
+        assert set(row) == set(bench.FLOORS) | set(bench.quatlib_ops())
         for op, times in row.items():
             if op != "floor":
                 assert times["quatlib"] > 0
