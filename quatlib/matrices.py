@@ -92,9 +92,11 @@ def _entries_of_one(q, s):
             xz - wy, yz + wx, 1.0 - (xx + yy))
 
 
-#: Quaternions per block of to_matrix: its work arrays (21 rows of this many numbers, 0.7 MB)
-#: and a block of output (0.3 MB) stay in the CPU's cache.
-MATRIX_BLOCK = 4096
+#: Quaternions per block of to_matrix: its work arrays are 26 rows of this many numbers
+#: (3.4 MB, kept per thread). Measured here (2 cores, busy): blocks of 8192 and 16384 were
+#: 1.2 to 1.5 times as fast as 4096 and 2048 from 10^4 quaternions on (fewer numpy calls per
+#: quaternion), and 16384 does 10^4 in one block.
+MATRIX_BLOCK = 16384
 
 #: Each thread's block formula of to_matrix, made on its first call and reused by all later
 #: ones (see `_matrix_block`).
@@ -116,7 +118,7 @@ def _matrix_block(size):
     one numpy call over one to twelve whole rows (15 calls a block), ending with five calls that
     write the nine entries straight into the block of the output (no matrix product: BLAS picks
     its own threads and kernels by size, and there is nothing left to sum). The work arrays
-    (about 0.7 MB) are made once and kept: freshly allocated memory, which the allocator hands
+    are made once and kept: freshly allocated memory, which the allocator hands
     back to the system when it is freed, costs a page fault per 4 kB on first write, as much as
     the arithmetic on it.
     """

@@ -140,3 +140,22 @@ def test_the_cases_cover_every_public_array_function():
     assert public - covered == set()
     assert {"bezier", "catmull_rom", "kochanek_bartels"} <= covered
     assert callable(splines.bezier)
+
+
+@pytest.mark.parametrize("layout", ["C", "F", "strided"])
+def test_to_matrix_has_the_same_bits_across_its_own_block_boundary(layout):
+    """to_matrix works in blocks of its own size (MATRIX_BLOCK, larger than BLOCK), and with
+    plain floats for a few quaternions: elements on both sides of a block boundary, and at the
+    end of the last block, match the single-quaternion answer and the few-quaternion one."""
+    from quatlib.matrices import FEW, MATRIX_BLOCK
+    import quatlib
+
+    n = 2 * MATRIX_BLOCK + 3
+    q = _laid_out(np.random.default_rng(5).normal(size=(n, 4)), layout)
+    matrices = quatlib.to_matrix(q)
+    for i in (0, MATRIX_BLOCK - 1, MATRIX_BLOCK, 2 * MATRIX_BLOCK, n - 1):
+        _assert_same(matrices[i], quatlib.to_matrix(q[i]), f"element {i}")
+    _assert_same(matrices[:FEW], quatlib.to_matrix(q[:FEW]), "the first FEW")
+    _assert_same(matrices[:FEW + 1], quatlib.to_matrix(q[:FEW + 1]), "the first FEW + 1")
+    broadcast = np.broadcast_to(q[:3, np.newaxis], (3, MATRIX_BLOCK, 4))
+    _assert_same(quatlib.to_matrix(broadcast)[2, -1], quatlib.to_matrix(q[2]), "broadcast")

@@ -100,5 +100,7 @@ def test_the_benchmark_times_every_required_size_and_shared_operation():
         row = run["results"][n]
         assert set(row) == set(bench.FLOORS) | set(bench.quatlib_ops())
         for op, times in row.items():
-            if op != "floor":
+            if op in bench.FLOORS:
+                assert times > 0
+            else:
                 assert times["quatlib"] > 0
