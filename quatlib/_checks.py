@@ -139,15 +139,22 @@ def dot(a, b):
     """a . b over the last axis (of length 3 or 4, or any other), broadcasting, in the fixed
     order of `squared_norm`; overflow gives infinity without a warning."""
     n = a.shape[-1]
-    with np.errstate(over="ignore", invalid="ignore"):
+    if a.ndim == 1 and b.ndim == 1 and n == b.shape[0]:
+        # one pair: plain floats (the same IEEE arithmetic, without numpy's per-call cost)
+        p = [x * y for x, y in zip(a.tolist(), b.tolist())]
         if n == 4:
-            return ((a[..., 0] * b[..., 0] + a[..., 2] * b[..., 2])
-                    + (a[..., 1] * b[..., 1] + a[..., 3] * b[..., 3]))
+            return np.float64((p[0] + p[2]) + (p[1] + p[3]))
         if n == 3:
-            return (a[..., 0] * b[..., 0] + a[..., 2] * b[..., 2]) + a[..., 1] * b[..., 1]
-        total = a[..., 0] * b[..., 0]
+            return np.float64((p[0] + p[2]) + p[1])
+    with np.errstate(over="ignore", invalid="ignore"):
+        p = a * b
+        if n == 4:
+            return (p[..., 0] + p[..., 2]) + (p[..., 1] + p[..., 3])
+        if n == 3:
+            return (p[..., 0] + p[..., 2]) + p[..., 1]
+        total = p[..., 0]
         for i in range(1, n):
-            total = total + a[..., i] * b[..., i]
+            total = total + p[..., i]
         return total
 
 
