@@ -125,18 +125,41 @@ def broadcast(*named):
 def squared_norm(q):
     """Sum of squares over the last axis, exact to rounding where it lies in the safe range.
 
+    Written out component by component in one fixed order, (w^2 + y^2) + (x^2 + z^2) for a
+    quaternion and (x^2 + z^2) + y^2 for a vector, so that every element is rounded the same way
+    whatever the shape, memory layout or broadcasting of the array it sits in (numpy's einsum
+    and BLAS pick their summation order by layout and size). The orders are the ones numpy's
+    einsum uses for contiguous rows on x86-64, which earlier versions called.
     (Overflow gives infinity without a warning; `safe` then sends the caller to `scaled`.)
     """
-    return np.einsum("...i,...i->...", q, q)
+    return dot(q, q)
 
 
-def squared_norm_fast(q):
-    """The same for the last axis of length 3 or 4, faster on blocks of thousands; numpy warns
-    about overflow here, so call it inside np.errstate(over="ignore")."""
-    return (q * q) @ _ONES[q.shape[-1]]
+def dot(a, b):
+    """a . b over the last axis (of length 3 or 4, or any other), broadcasting, in the fixed
+    order of `squared_norm`; overflow gives infinity without a warning."""
+    n = a.shape[-1]
+    if a.ndim == 1 and b.ndim == 1 and n == b.shape[0]:
+        # one pair: plain floats (the same IEEE arithmetic, without numpy's per-call cost)
+        p = [x * y for x, y in zip(a.tolist(), b.tolist())]
+        if n == 4:
+            return np.float64((p[0] + p[2]) + (p[1] + p[3]))
+        if n == 3:
+            return np.float64((p[0] + p[2]) + p[1])
+    with np.errstate(over="ignore", invalid="ignore"):
+        p = a * b
+        if n == 4:
+            return (p[..., 0] + p[..., 2]) + (p[..., 1] + p[..., 3])
+        if n == 3:
+            return (p[..., 0] + p[..., 2]) + p[..., 1]
+        total = p[..., 0]
+        for i in range(1, n):
+            total = total + p[..., i]
+        return total
 
 
-_ONES = {3: np.ones(3), 4: np.ones(4)}
+#: The same; kept for the block formulas that used a faster variant.
+squared_norm_fast = squared_norm
 
 
 def safe(n2):
@@ -160,6 +183,12 @@ def scaled(q, name, why=None):
 
 def unit(q, name, why):
     """q / |q| over the last axis, for every nonzero finite q; exactly zero raises ValueError."""
+    return normalized(q, name, why)
+
+
+def normalized(q, name=None, why=None):
+    """The arithmetic of `unit`, for a kernel whose q is known to be nonzero (with `why`, a zero
+    q still raises ValueError naming `name`)."""
     n2 = squared_norm(q)
     if not safe(n2):
         q, _ = scaled(q, name, why)

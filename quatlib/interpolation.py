@@ -7,9 +7,9 @@ quaternions of shape (4,) gives a path of shape (len(t), 4).
 import numpy as np
 
 from ._blocks import in_blocks
-from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, squared_norm,
-                      unit)
-from .algebra import multiply, inverse, exp, log
+from ._checks import (as_flag, as_quaternion, as_real, broadcast, check_result, dot, normalized,
+                      squared_norm, unit)
+from .algebra import _exp, _inverse, _log, _multiply
 
 ANTIPODAL_TOLERANCE = 1e-12
 NONZERO_KEYS = "interpolation needs nonzero quaternions"
@@ -57,7 +57,7 @@ def _chord(a, b, t):
 
 def _same_hemisphere(a, b):
     """b, or -b where a . b < 0: the representative of b's rotation nearest to a."""
-    return np.where((np.einsum("...i,...i->...", a, b) < 0)[..., np.newaxis], -b, b)
+    return np.where((dot(a, b) < 0)[..., np.newaxis], -b, b)
 
 
 def nlerp(a, b, t, shortest=True):
@@ -81,7 +81,7 @@ def nlerp(a, b, t, shortest=True):
     if np.any(squared_norm(chord) == 0):
         raise ValueError("a and b are antipodal (b = -a) and shortest=False: their chord "
                          "passes through zero at t = 0.5, which has no direction to normalise")
-    return unit(chord, "lerp(a, b, t)", "")
+    return normalized(chord)
 
 
 def slerp(a, b, t, shortest=True):
@@ -109,9 +109,14 @@ def slerp(a, b, t, shortest=True):
     a, b, t = _arguments(a, b, t)
     t = _bounded(t)
     a, b = unit(a, "a", NONZERO_KEYS), unit(b, "b", NONZERO_KEYS)
-    leading = broadcast(("a", a, 1), ("b", b, 1), ("t", t, 0))
-    return in_blocks(lambda out, *block: _slerp(out, *block, shortest), (a, b, t), (1, 1, 0),
-                     (4,), leading)
+    return _slerp_path(a, b, t, shortest)
+
+
+def _slerp_path(a, b, t, shortest, names=("a", "b")):
+    """The kernel of slerp: unit a and b, finite t, broadcasting together."""
+    leading = broadcast((names[0], a, 1), (names[1], b, 1), ("t", t, 0))
+    return in_blocks(lambda out, *block: _slerp(out, *block, shortest, names), (a, b, t),
+                     (1, 1, 0), (4,), leading)
 
 
 def _unit(q):
@@ -137,10 +142,12 @@ def _slerp(out, a, b, t, shortest, names=("a", "b")):
     weight_a = (1.0 - t) * np.sinc((1.0 - t) * theta / np.pi) / sinc_theta
     weight_b = t * np.sinc(t * theta / np.pi) / sinc_theta
     path = weight_a * a + weight_b * b
-    if np.any(theta > np.pi / 2) or np.any((t < 0) | (t > 1)):
-        # The long way near theta = pi divides by a small sin(theta), and extrapolation adds
-        # large weights of opposite signs: restore unit length.
-        path = _unit(path)
+    # The long way near theta = pi divides by a small sin(theta), and extrapolation adds large
+    # weights of opposite signs: there, and only there, restore unit length. Decided element by
+    # element, so that an element's result does not depend on the others in its batch.
+    renormalise = (theta > np.pi / 2) | (t < 0) | (t > 1)
+    if np.any(renormalise):
+        path = np.where(renormalise, _unit(path), path)
     out[...] = path
 
 
@@ -198,7 +205,7 @@ def _keys(keys, fewest):
 
 
 def _align_signs(keys):
-    step_signs = np.where(np.einsum("...i,...i->...", keys[..., 1:, :], keys[..., :-1, :]) < 0,
+    step_signs = np.where(dot(keys[..., 1:, :], keys[..., :-1, :]) < 0,
                           -1.0, 1.0)
     ones = np.ones(keys.shape[:-2] + (1,))
     signs = np.cumprod(np.concatenate([ones, step_signs], axis=-1), axis=-1)
@@ -225,9 +232,9 @@ def squad_controls(keys):
 
 def _squad_controls(keys):
     middle = keys[..., 1:-1, :]
-    to_previous = log(multiply(inverse(middle), keys[..., :-2, :]))
-    to_next = log(multiply(inverse(middle), keys[..., 2:, :]))
-    controls = multiply(middle, exp(-(to_previous + to_next) / 4.0))
+    to_previous = _log(_multiply(_inverse(middle, "keys"), keys[..., :-2, :]), "keys")
+    to_next = _log(_multiply(_inverse(middle, "keys"), keys[..., 2:, :]), "keys")
+    controls = _multiply(middle, _exp(-(to_previous + to_next) / 4.0))
     return np.concatenate([keys[..., :1, :], controls, keys[..., -1:, :]], axis=-2)
 
 

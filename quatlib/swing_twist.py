@@ -8,8 +8,8 @@ Used to limit how far a joint twists (a forearm, a neck), or to take the roll ou
 
 import numpy as np
 
-from ._checks import as_quaternion, as_vector, unit
-from .algebra import conjugate, multiply
+from ._checks import as_quaternion, as_vector, broadcast, unit
+from .algebra import _conjugate, _multiply
 from .rotations import NOT_A_ROTATION
 
 
@@ -26,18 +26,22 @@ def swing_twist(q, axis):
     >>> swing, twist = swing_twist(q, [0, 0, 1])
     >>> np.round(twist, 4)                                  # about z
     array([0.7071, 0.    , 0.    , 0.7071])
+    >>> from quatlib import multiply
     >>> bool(np.allclose(multiply(swing, twist), q)), round(float(swing[3]), 12)
     (True, 0.0)
     """
-    q = unit(as_quaternion(q, "q"), "q", NOT_A_ROTATION)
-    a = unit(as_vector(axis, "axis"), "axis", "a twist needs an axis to turn about")
-    along = np.sum(q[..., 1:] * a, axis=-1)
+    q, a = as_quaternion(q, "q"), as_vector(axis, "axis")
+    leading = broadcast(("q", q, 1), ("axis", a, 1))
+    q = np.broadcast_to(unit(q, "q", NOT_A_ROTATION), leading + (4,))
+    a = np.broadcast_to(unit(a, "axis", "a twist needs an axis to turn about"), leading + (3,))
+    along = (q[..., 1] * a[..., 0] + q[..., 2] * a[..., 1]) + q[..., 3] * a[..., 2]
     twist = np.concatenate([q[..., :1], along[..., np.newaxis] * a], axis=-1)
-    twist_length = np.sqrt(np.sum(twist * twist, axis=-1))
+    w, x, y, z = (twist[..., i] for i in range(4))
+    twist_length = np.sqrt(((w * w + x * x) + y * y) + z * z)
     undetermined = twist_length <= 1e-15
     identity = np.zeros_like(twist)
     identity[..., 0] = 1.0
     twist = np.where(undetermined[..., np.newaxis], identity,
                      twist / np.where(undetermined, 1.0, twist_length)[..., np.newaxis])
-    swing = multiply(q, conjugate(twist))
+    swing = _multiply(q, _conjugate(twist))
     return swing, twist
