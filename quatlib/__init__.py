@@ -30,6 +30,7 @@ from .sampling import random
 from .averaging import mean
 from .quaternion import Quaternion, format_quaternion
 from . import splines  # noqa: F401  (quatlib.splines.catmull_rom, ...)
+from . import dual  # noqa: F401  (quatlib.dual.sclerp, ...: rigid motions as dual quaternions)
 
 __version__ = "0.1.0"
 

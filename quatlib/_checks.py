@@ -75,6 +75,13 @@ def as_quaternion(q, name="q", check_finite=True):
                       check_finite)
 
 
+def as_dual_quaternion(dq, name="dq"):
+    """Finite float64 array of shape (..., 8) as [real w, x, y, z, dual w, x, y, z], or an error
+    naming `name`."""
+    return _with_core(dq, name, (8,), "a dual quaternion array of shape (..., 8) as "
+                      "[real w, x, y, z, dual w, x, y, z]")
+
+
 def as_vector(v, name="v", check_finite=True):
     """Finite float64 array of shape (..., 3), or an error naming `name`."""
     return _with_core(v, name, (3,), "a 3D vector array of shape (..., 3)", check_finite)

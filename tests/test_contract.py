@@ -22,6 +22,9 @@ R = [0.5, 0.5, 0.5, 0.5]
 V = [1.0, 2.0, 3.0]
 KEYS = [[1.0, 0.0, 0.0, 0.0], [0.5, 0.5, 0.5, 0.5], [0.0, 1.0, 0.0, 0.0]]
 TIMES = [0.0, 0.5, 1.0]
+DQ = [1.0, 0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.5]            # translation by V
+DQ2 = [0.5, 0.5, 0.5, 0.5, -1.5, 0.5, 0.0, 1.0]          # a turn, then a translation
+M4 = [[0.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0.0, 0.0, 0.0, 1.0]]
 
 # Argument kinds. For each: a good value, a batch of two good values (to place NaN in), the
 # index inside that batch where NaN/inf goes, and a value of the wrong shape.
@@ -38,6 +41,10 @@ KINDS = {
     "up": dict(good=[0.0, 0.0, 1.0], batch=[[0.0, 0.0, 1.0], [0.0, 1.0, 1.0]], at=(1, 2),
                wrong_shape=[0.0, 1.0]),
     "rates": dict(good=[V, V], batch=[V, V], at=(1, 2), wrong_shape=[[1.0, 2.0], [1.0, 2.0]]),
+    "dual": dict(good=DQ, batch=[DQ, DQ2], at=(1, 2), wrong_shape=[1.0, 0.0, 0.0, 0.0]),
+    "matrix4": dict(good=M4, batch=M4, at=(1, 2), wrong_shape=np.eye(3).tolist()),
+    "dqs": dict(good=[DQ, DQ2], batch=[DQ, DQ2], at=(1, 2), wrong_shape=[DQ[:4], DQ2[:4]]),
+    "weights": dict(good=[0.25, 0.75], batch=[0.25, 0.75], at=(1,), wrong_shape=[1.0, 1.0, 1.0]),
 }
 
 # function name -> (call taking keyword arguments, {argument: kind}, arguments that must be nonzero)
@@ -88,11 +95,26 @@ FUNCTIONS = {
     "splines.kochanek_bartels": (
         lambda keys, tension: quatlib.splines.kochanek_bartels(keys, 0.5, tension=tension),
         {"keys": "keys", "tension": "real"}, ("keys",)),
+    "dual.from_rotation_translation": (quatlib.dual.from_rotation_translation,
+                                       {"q": "quaternion", "t": "vector"}, ("q",)),
+    "dual.to_rotation_translation": (quatlib.dual.to_rotation_translation, {"dq": "dual"},
+                                     ("dq",)),
+    "dual.multiply": (quatlib.dual.multiply, {"a": "dual", "b": "dual"}, ()),
+    "dual.conjugate": (quatlib.dual.conjugate, {"dq": "dual"}, ()),
+    "dual.normalize": (quatlib.dual.normalize, {"dq": "dual"}, ("dq",)),
+    "dual.transform_point": (quatlib.dual.transform_point, {"dq": "dual", "p": "vector"},
+                             ("dq",)),
+    "dual.to_matrix": (quatlib.dual.to_matrix, {"dq": "dual"}, ("dq",)),
+    "dual.from_matrix": (quatlib.dual.from_matrix, {"m": "matrix4"}, ()),
+    "dual.sclerp": (quatlib.dual.sclerp, {"a": "dual", "b": "dual", "t": "real"}, ("a", "b")),
+    "dual.blend": (quatlib.dual.blend, {"dqs": "dqs", "weights": "weights"}, ("dqs",)),
 }
 # Not in the table: identity and random take a shape (tests of their own), and
 # splines.segment_controls takes the keys as kochanek_bartels has prepared them. Arguments whose
 # default is None (mean's weights, the splines' times) are tested in their own files.
 SPLINES = ["bezier", "catmull_rom", "kochanek_bartels", "segment_controls"]
+DUAL = ["from_rotation_translation", "to_rotation_translation", "multiply", "conjugate",
+        "normalize", "transform_point", "to_matrix", "from_matrix", "sclerp", "blend"]
 
 
 def good_arguments(function):
@@ -118,7 +140,11 @@ def starts_with_name(message, name):
 def test_every_public_function_is_in_the_table():
     public = set(quatlib.__all__) - {"identity", "random"}
     public |= {f"splines.{name}" for name in SPLINES} - {"splines.segment_controls"}
+    public |= {f"dual.{name}" for name in DUAL}
     assert public == set(FUNCTIONS)
+    assert {name for name in dir(quatlib.dual) if not name.startswith("_")
+            and inspect.isfunction(getattr(quatlib.dual, name))
+            and getattr(quatlib.dual, name).__module__ == "quatlib.dual"} == set(DUAL)
     assert {name for name in dir(quatlib.splines) if not name.startswith("_")
             and inspect.isfunction(getattr(quatlib.splines, name))
             and getattr(quatlib.splines, name).__module__ == "quatlib.splines"} == set(SPLINES)
@@ -244,6 +270,8 @@ BROADCASTING = {
     "multiply": ("p", "q"), "dot": ("p", "q"), "power": ("q", "t"),
     "from_axis_angle": ("axis", "angle"), "rotate": ("q", "v"), "angle_between": ("p", "q"),
     "lerp": ("a", "t"), "nlerp": ("b", "t"), "slerp": ("a", "b"), "squad": ("a0", "t"),
+    "dual.from_rotation_translation": ("q", "t"), "dual.multiply": ("a", "b"),
+    "dual.transform_point": ("dq", "p"), "dual.sclerp": ("b", "t"), "dual.blend": ("dqs", "weights"),
 }
 
 
