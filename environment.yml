@@ -21,5 +21,6 @@ dependencies:
   - hypothesis>=6.80
   - scipy>=1.14
   - pyyaml>=6.0
+  - pytransform3d>=3.0
   - pip:
       - -e .
