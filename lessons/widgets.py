@@ -528,3 +528,47 @@ def _spline_picture(explorer):
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=dpi)
     return buffer.getvalue()
+
+
+@dataclass
+class TwistExplorer:
+    """A slider for the twist of lesson 13's two-bone cylinder: LBS and DQS side by side, with
+    the smallest cross-section and the volume of each."""
+
+    ui: widgets.VBox
+    twist: widgets.FloatSlider
+    readout: widgets.HTML
+    view: widgets.Image
+
+
+SKIN_SIZE = (720, 280)
+
+
+def describe_twist(degrees):
+    """HTML readout: smallest ring area and volume (fractions of the rest) for LBS and DQS."""
+    from .rigid import twist_summary
+
+    lbs_area, dqs_area, lbs_volume, dqs_volume = twist_summary(degrees)
+    return (f"twist {format_number(degrees, 0)} deg: smallest cross-section "
+            f"LBS {format_number(100 * lbs_area, 1)}%, DQS {format_number(100 * dqs_area, 1)}% "
+            f"| volume LBS {format_number(100 * lbs_volume, 1)}%, "
+            f"DQS {format_number(100 * dqs_volume, 1)}% of the rest")
+
+
+def twist_explorer(render=True):
+    """Twist the second bone of the cylinder and watch LBS collapse while DQS keeps its shape."""
+    twist = _slider("twist (deg)", 90.0, 0.0, 180.0)
+    readout = widgets.HTML()
+    view = _image(*SKIN_SIZE)
+    explorer = TwistExplorer(widgets.VBox([twist, readout, view]), twist, readout, view)
+
+    def update(_change=None):
+        readout.value = describe_twist(twist.value)
+        if render:
+            from . import rigid, scenes
+
+            view.value = scenes.png_bytes(rigid.skinning_picture("twist", twist.value,
+                                                                 size=SKIN_SIZE))
+
+    _follow([twist], update)
+    return explorer

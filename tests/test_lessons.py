@@ -238,3 +238,62 @@ def test_small_sizes_are_masked_for_nbval_and_others_are_not():
     for kept in (0.046, 2.5e-8, 12.0, 1e-3):
         assert mask(f"error {small(kept)} rad") == f"error {small(kept)} rad"
     assert mask("tolerance 1e-12, 640x480, 1.0000") == "tolerance 1e-12, 640x480, 1.0000"
+
+
+# ---- lesson 13: rigid motions and skinning (lessons.rigid) -----------------------------------
+
+def test_screw_parameters_reproduce_the_motion():
+    from lessons import rigid
+    from quatlib import dual
+
+    q = quatlib.from_axis_angle([1.0, -2.0, 0.5], 2.0)
+    dq = dual.from_rotation_translation(q, [0.3, 1.0, -2.0])
+    direction, point, theta, slide = rigid.screw_parameters(dq)
+    p = np.random.default_rng(0).normal(size=(20, 3))
+    assert_allclose(quatlib.rotate(q, p - point) + point + slide * direction,
+                    dual.transform_point(dq, p), atol=1e-12)
+    assert theta == pytest.approx(2.0) and abs(point @ direction) < 1e-12
+    with pytest.raises(ValueError, match="pure translation"):
+        rigid.screw_parameters(dual.from_rotation_translation([1.0, 0, 0, 0], [1.0, 0, 0]))
+
+
+def test_slerp_lerp_moves_its_reference_point_on_a_line():
+    from lessons import rigid
+    from quatlib import dual
+
+    a = dual.from_rotation_translation([1.0, 0, 0, 0], [0.0, 0, 0])
+    b = dual.from_rotation_translation(quatlib.from_axis_angle([0, 0, 1], 2.0), [2.0, 1.0, 0.0])
+    t = np.linspace(0, 1, 7)
+    nose = dual.transform_point(rigid.slerp_lerp(a, b, t, origin=rigid.NOSE), rigid.NOSE)
+    ends = dual.transform_point(np.stack([a, b]), rigid.NOSE)
+    assert_allclose(nose, (1 - t)[:, None] * ends[0] + t[:, None] * ends[1], atol=1e-12)
+
+
+def test_cylinder_measures():
+    from lessons import rigid
+
+    rest = rigid.cylinder(rings=11, segments=64)
+    polygon = 0.5 * 64 * rigid.RADIUS ** 2 * np.sin(2 * np.pi / 64)      # the regular 64-gon
+    assert_allclose(rigid.ring_areas(rest), polygon, rtol=1e-12)
+    assert rigid.volume(rest) == pytest.approx(polygon * rigid.LENGTH, rel=1e-12)
+    w = rigid.bone_weights(rest[:, 0, 0])
+    assert_allclose(w.sum(-1), 1) and w[0, 1] == 0 and w[-1, 0] == 0
+    # with no motion, both skinning methods leave the rest shape alone
+    shapes = rigid.skinned("bend", 0.0, rings=11, segments=16)
+    assert_allclose(shapes["LBS"], shapes["rest"], atol=1e-14)
+    assert_allclose(shapes["DQS"], shapes["rest"], atol=1e-14)
+    assert_allclose(rigid.skeleton_distance(shapes["rest"], "bend", 0.0), 1.0, atol=1e-12)
+
+
+def test_twist_explorer_follows_its_slider():
+    explorer = widgets.twist_explorer(render=False)
+    explorer.twist.value = 180
+    text = widgets.as_text(explorer.readout)
+    assert text.startswith("twist 180 deg") and "LBS 0.0%" in text and "DQS 100.0%" in text
+
+
+def test_twist_explorer_renders_a_picture():
+    explorer = widgets.twist_explorer()
+    first = explorer.view.value
+    explorer.twist.value = 150
+    assert explorer.view.value[:4] == b"\x89PNG" and explorer.view.value != first
