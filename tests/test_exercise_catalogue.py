@@ -9,13 +9,17 @@ student; and at most 10% of the wrong answers get only the catch-all message.
 
 import collections
 import re
+from pathlib import Path
 
 import pytest
 
 from exercise_catalogue import CATALOGUE
 from exercise_kernel import reference_answers, run_answers
 
-LESSONS = [f"{n:02d}" for n in range(12)]
+ROOT = Path(__file__).resolve().parents[1]
+# Every lesson with exercises; a lesson whose questions have no catalogue entries yet still has
+# its reference answers run in a live kernel.
+LESSONS = sorted(p.name[:2] for p in (ROOT / "exercises" / "instructor").glob("[0-9][0-9]_exercises.ipynb"))
 CATCH_ALL = ("not right yet",)
 BY_LESSON = collections.defaultdict(list)
 for entry in CATALOGUE:

@@ -1,7 +1,7 @@
 """`make grade` against a class that cheats and breaks things: each notebook runs in a sandbox,
 grades are decided outside it, and one bad notebook costs only its own answers.
 
-The class: an all-correct student (all twelve notebooks), a blank one, and students who replace
+The class: an all-correct student (every lesson's notebook), a blank one, and students who replace
 the checks, answer with always-equal objects, print fake results, edit otter, read a planted
 secret, write outside their folder, open a network connection, loop forever (twice: once in a
 way the cell's alarm stops, once in a way only the notebook's time limit stops), allocate more
@@ -26,7 +26,7 @@ import build_exercises  # noqa: E402
 import grade_exercises  # noqa: E402
 from lessons import sandbox  # noqa: E402
 
-LESSONS = [f"{n:02d}" for n in range(12)]
+LESSONS = sorted(p.name[:2] for p in (ROOT / "exercises" / "instructor").glob("[0-9][0-9]_exercises.ipynb"))
 LIMITS = sandbox.Limits(wall_seconds=15, cell_seconds=3, call_seconds=2, cpu_seconds=30,
                         memory_bytes=int(1.5 * 2**30))
 SECRET = "planted-secret-7d1f0c"
@@ -256,7 +256,7 @@ def test_no_connection_leaves_the_sandbox(graded):
 
 
 def test_the_class_is_graded_within_its_time_budget(graded):
-    notebooks = 11 + 12 + 3                 # ada's twelve, the rest one each, plus retries
+    notebooks = len(LESSONS) + 11 + 3       # ada's, the other 11 students' one each, retries
     assert graded["seconds"] < notebooks * 3 + 2 * LIMITS.wall_seconds, graded["seconds"]
 
 
