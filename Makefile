@@ -51,8 +51,8 @@ $(ACTIONLINT): tools/actionlint/package-lock.json
 	  || echo "npm ci did not finish (no network?): tests/test_workflows.py will skip actionlint and say so"
 
 test: $(STAMP) $(if $(shell command -v npm),$(ACTIONLINT))
-	@echo "Running every test: unit, property and oracle tests, doctests, workflows, then nbval over the twelve lessons (about 2 minutes)"
-	$(BIN)/python -m pytest
+	@echo "Running every test: unit, property and oracle tests, doctests, the exercises in live kernels, the grading sandbox, workflows, then nbval over every lesson (3 to 8 minutes)"
+	@$(HEARTBEAT) "running the tests" -- $(BIN)/python -m pytest
 
 # Copies new lessons into $(LAB_DIR) (trusted: their movies show before they are run), keeps the
 # copies already there, and opens them; no news pop-up, no update check (nothing is fetched).
