@@ -325,7 +325,7 @@ def check_choice(choice, name, correct, why_not):
     """A multiple-choice answer: `correct` is the right letter, `why_not` explains the others."""
     if not isinstance(choice, str):
         raise Hint(f"`{name}` must be a letter in quotes, such as \"a\"; got {describe(choice)}")
-    letter = choice.strip().lower().strip("()").strip()
+    letter = choice.strip().lower().rstrip(".").strip("()").strip()
     if letter == correct:
         return
     if letter in why_not:

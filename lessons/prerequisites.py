@@ -70,6 +70,7 @@ FUNCTIONS = {
     "squad_controls": (8, "squad's control quaternions"),
     "squad": (8, "one squad segment: nested slerps"),
     "splines": (10, "Bezier, Catmull-Rom and Kochanek-Bartels rotation splines"),
+    "dual": (13, "dual quaternions for rigid motions: composition, screw interpolation, blending"),
     "look_at": (11, "the orientation that looks along a direction with a level horizon"),
     "swing_twist": (11, "splits a rotation into a swing and a twist about an axis"),
     "random": (11, "uniform random rotations"),

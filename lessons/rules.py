@@ -137,6 +137,8 @@ def _uses(function_node, scope, forbidden, visit_function, seen):
     _bind_imports_and_aliases(body, local, _safe_import)
     found = []
     for node in ast.walk(function_node):
+        if _looks_up_by_name(node):
+            found.append(RUN_TIME_LOOKUP)
         if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             for alias in node.names:
                 hit = is_forbidden(_resolve_dotted(f"{node.module}.{alias.name}"), forbidden)
@@ -169,6 +171,27 @@ def _local_names(function_node):
             elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
                 names.add(node.name)
     return names - declared_global
+
+
+RUN_TIME_LOOKUP = "a run-time lookup by name (vars, globals, importlib, sys.modules, eval)"
+_LOOKUPS = {"vars", "globals", "locals", "eval", "exec", "__import__"}
+
+
+def _looks_up_by_name(node):
+    """A call or a name that can reach any function from a string: `vars(quatlib)["du" + "al"]`,
+    `importlib.import_module(...)`, `sys.modules[...]`, `eval(...)`, `getattr(x, name)` with a
+    name that is not a constant. Where a rule forbids something, these count as using it."""
+    if isinstance(node, ast.Call):
+        function = node.func
+        if isinstance(function, ast.Name) and function.id in _LOOKUPS:
+            return True
+        if isinstance(function, ast.Attribute) and function.attr == "import_module":
+            return True
+        if (isinstance(function, ast.Name) and function.id == "getattr" and len(node.args) >= 2
+                and not isinstance(node.args[1], ast.Constant)):
+            return True
+    return isinstance(node, ast.Attribute) and node.attr == "modules" and \
+        isinstance(node.value, ast.Name) and node.value.id == "sys"
 
 
 def _function_node(source, name=None):

@@ -11,7 +11,8 @@ from lessons import prerequisites as pre
 @pytest.fixture(scope="module")
 def all_lessons():
     found = pre.lessons()
-    assert sorted(found) == list(range(12))
+    numbers = sorted(int(p.name[:2]) for p in pre.NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))
+    assert sorted(found) == numbers and len(numbers) >= 12
     return found
 
 
@@ -27,9 +28,10 @@ def test_the_table_names_only_functions_that_exist():
     import quatlib
 
     for name in pre.FUNCTIONS:
-        assert hasattr(quatlib, name) or name == "splines", name
-    assert all(0 <= lesson <= 11 for lesson, _ in pre.FUNCTIONS.values())
-    assert all(0 <= lesson <= 11 for lesson, _, _ in pre.IDEAS.values())
+        assert hasattr(quatlib, name), name
+    numbers = {int(p.name[:2]) for p in pre.NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")}
+    assert all(lesson in numbers for lesson, _ in pre.FUNCTIONS.values())
+    assert all(lesson in numbers for lesson, _, _ in pre.IDEAS.values())
 
 
 # The checks can fail: synthetic lessons that break the rules.

@@ -57,3 +57,15 @@ def test_a_whole_package_can_be_forbidden():
 
 def test_a_function_without_def_is_reported_as_missing():
     assert uses_in_notebook(["x = 1"], "f", ("quatlib.slerp",)) is None
+
+
+@pytest.mark.parametrize("body", [
+    "return vars(quatlib)['sl' + 'erp'](a, b, t)",
+    "import importlib\n    return importlib.import_module('quatlib').slerp(a, b, t)",
+    "import sys\n    return sys.modules['quatlib'].slerp(a, b, t)",
+    "return eval('quatlib.sl' + 'erp')(a, b, t)",
+    "name = 'slerp'\n    return getattr(quatlib, name)(a, b, t)",
+])
+def test_lookups_by_name_count_as_using_what_is_forbidden(body):
+    source = f"def f(a, b, t):\n    {body}"
+    assert uses_in_notebook([SETUP, source], "f", ("quatlib.slerp",)), body

@@ -59,7 +59,8 @@ def _area_judge(area):
         (np.sqrt(right), "that is the factor by which the ring's radius shrinks, "
                          "|(1 - w) + w e^(iθ)|; its area shrinks by the square"),
         (1 - 2 * w * (1 - w) * (1 + np.cos(theta)),
-         "check the sign of cos θ: with no twist (θ = 0) the area must stay 1"),
+         "check the sign of cos θ (with no twist, θ = 0, the area must stay 1), and check that "
+         "θ is the whole twist of 120 degrees, not half of it"),
         (1 - w * (1 - w) * (1 - np.cos(theta)), "expand |(1 - w) + w e^(iθ)|² again: the cross "
                                                 "term is 2 w (1 - w) cos θ"),
         (1.0, "that is what DQS gives; the question asks about linear blend skinning"),
