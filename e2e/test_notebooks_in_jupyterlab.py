@@ -388,9 +388,9 @@ def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab)
     notebook = "exercises/02_quaternion_algebra/02_exercises.ipynb"
     page = open_and_run_all(browser, lab, notebook)
     check = edit_and_run(page, "square_q3", "square_q3 = [-2, 0, 0, 2]")
-    wrong = wait_for_output(check, "cross terms cancel")
+    wrong = wait_for_output(check, "Hamilton's table")
     check = edit_and_run(page, "square_q3", "square_q3 = [-2, 0, 0, 0]")
     right = wait_for_output(check, "passed")
     page.close()
-    assert "ji = -k" in wrong and "failed" not in right
+    assert "ij and ji are not equal" in wrong and "failed" not in right
     assert wrong.strip().startswith("q3: not yet.") and right.strip().startswith("q3: right.")

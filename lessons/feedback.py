@@ -245,7 +245,8 @@ def numbers(value, shape, what, raised_hint=None, nan_hint=None):
     """
     if isinstance(value, Raised):
         extra = raised_hint(value) if raised_hint else None
-        raise Hint(f"{what} raised {value.type_name}: {value.message.rstrip('.')}"
+        message = value.message.rstrip(".")
+        raise Hint(f"{what} raised {value.type_name}" + (f": {message}" if message else "")
                    + (f". {extra}" if extra else ". Run it yourself on that input to see where"))
     if isinstance(value, ChangedInput):
         raise Hint(f"{what} changed its input (argument {value.index + 1}) in place, for example "
@@ -311,7 +312,7 @@ def diagnose(given, expected, mistakes, context, atol=1e-9, same=None, reveal=Tr
     for wrong, message in mistakes:
         if wrong is not None and np.shape(wrong) == np.shape(given) and same(given, wrong):
             raise Hint(f"{message} ({context})")
-    if np.shape(given) == np.shape(expected) and np.allclose(given, expected, atol=1e-4, rtol=0):
+    if np.shape(given) == np.shape(expected) and np.allclose(given, expected, atol=3e-6, rtol=0):
         difference = float(np.max(np.abs(np.asarray(given, float) - np.asarray(expected, float))))
         raise Hint(f"almost, but only to about {difference:.0e} for {context}: computing in "
                    f"float32 (7 digits), a rounded constant, or an approximation?")

@@ -7,6 +7,7 @@ new network namespace (`unshare`), where there is no network at all. Screenshots
 at laptop and phone width go to build/site-screens/ for a person to look at.
 """
 
+import json
 import functools
 import http.server
 import io
@@ -234,6 +235,16 @@ SCREENSHOT_PAGES = ("index", "lessons/06_lerp_nlerp_slerp", "lessons/09_animatin
 
 @pytest.mark.parametrize("name, viewport", [("laptop", {"width": 1366, "height": 768}),
                                             ("phone", {"width": 390, "height": 844})])
+def movies_in_lessons():
+    """How many movies the committed lessons embed (each an HTML output with a <video>)."""
+    count = 0
+    for path in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"):
+        for cell in json.loads(path.read_text())["cells"]:
+            for output in cell.get("outputs", []):
+                count += "<video" in "".join(output.get("data", {}).get("text/html", ""))
+    return count
+
+
 def test_everything_fits_laptop_and_phone(site, browser, name, viewport):
     """On every page, every image, movie, formula and 3D view is no wider than the block that
     holds it or the window (wide formulas scroll sideways), and no page is wider than the window.
@@ -260,7 +271,8 @@ def test_everything_fits_laptop_and_phone(site, browser, name, viewport):
             video.screenshot(path=str(SCREENS / f"{name}-{page_name.replace('/', '-')}-movie-{k}.png"))
     visit.page.close()
     print(f"{name}: checked {totals}")
-    assert totals["img"] >= 45 and totals["video"] == 4 and totals["math"] > 1000, totals
+    assert totals["img"] >= 45 and totals["video"] == movies_in_lessons() and totals["math"] > 1000, \
+        totals
     (SCREENS / f"{name}-problems.txt").write_text("\n".join(problems) + "\n")
     assert not problems, problems[:10]
     assert not visit.outside

@@ -89,7 +89,7 @@ def _square_judge(square):
     if not isinstance(square, (list, tuple, np.ndarray)):
         raise Hint("`square_q3` must be 4 numbers [w, x, y, z], even where some are 0")
     given = numbers(square, (4,), "`square_q3`")
-    mistakes = [([-2, 0, 0, 2], "ij = k but ji = -k: the two cross terms ij + ji cancel"),
+    mistakes = [([-2, 0, 0, 2], "ij and ji are not equal: look up both in Hamilton's table"),
                 ([-2, 0, 0, -2], "ij = k and ji = -k: the two cross terms ij + ji cancel"),
                 ([2, 0, 0, 0], "i² = j² = -1 (Hamilton's table), so the squares add up to a negative"),
                 ([2, 0, 0, 2], "i² = j² = -1, and ij + ji cancel (ij = k, ji = -k)"),

@@ -96,8 +96,9 @@ def _from_matrix_judge(answers):
         (failed_near if near else failed_far).append(context)
     if failed_near and not failed_far:
         raise Hint(f"right away from 180 degrees, but not for {failed_near[0]}: there w is "
-                   f"nearly 0 and dividing by it loses everything; when x, y or z is the largest "
-                   f"component, compute it first and the others from the sums m01 + m10 = 4xy, ...")
+                   f"nearly 0, so neither dividing by it nor taking signs from the differences "
+                   f"m21 - m12, ... works; when x, y or z is the largest component, compute it "
+                   f"first and the others from the sums m01 + m10 = 4xy, ...")
     if failed_far:
         raise Hint(f"not the rotation of M for {failed_far[0]}: the largest component comes from "
                    f"its diagonal combination (for w: 1 + m00 + m11 + m22 = 4w²), the others from "

@@ -88,10 +88,10 @@ q2 = value_check("angle_q2", _predict_judge)
 
 def _canonical_judge(choice):
     check_choice(choice, "answer_q3", "c", {
-        "a": "w >= 0 only fixes the first component: p = [0.6, 0.8, 0, 0] and q = [0.6, -0.8, 0, 0] "
-             "are unit, both have w > 0, and p . q = 0.36 - 0.64 = -0.28",
-        "b": "strictly positive w does not help: p = [0.6, 0.8, 0, 0] and q = [0.6, -0.8, 0, 0] "
-             "are unit, both have w = 0.6 > 0, and p . q = -0.28",
+        "a": "w >= 0 fixes only the first component of each quaternion: try two unit "
+             "quaternions with w > 0 whose vector parts point opposite ways, and compute p . q",
+        "b": "a strictly positive w fixes only the first component too: try two unit "
+             "quaternions with w > 0 whose vector parts point opposite ways, and compute p . q",
         "d": "p . q = 1 only when p = q; different orientations have different dot products",
     })
 

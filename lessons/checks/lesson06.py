@@ -62,6 +62,9 @@ def _slerp_judge(answers):
             (_nlerp(a, near, t), "that is nlerp: the same arc, but not at constant speed; use "
                                  "the sine weights"),
         ]
+        mistakes.append((quatlib.slerp(a, b if a[0] * b[0] >= 0 else -b, t, shortest=False),
+                         "the short way depends on the 4D dot product a . b (all four "
+                         "components), not on the signs of w alone"))
         if theta > 1e-6:
             mistakes.append(((np.sin((1 - t) * 2 * theta) * a + np.sin(t * 2 * theta) * near)
                              / np.sin(2 * theta), "θ is the 4D angle between a and b, "

@@ -68,6 +68,8 @@ def _average_judge(answers):
         mistakes = [
             (unsorted[:, 0], "np.linalg.eig does not sort its eigenvalues: take the column of the "
                              "largest (np.argmax), or use np.linalg.eigh, which sorts them"),
+            (unsorted[:, -1], "np.linalg.eig does not sort its eigenvalues, so its last column "
+                              "need not be the largest's: use np.argmax, or np.linalg.eigh"),
             (quatlib.normalize(qs.mean(axis=0)), "the component average fails when some "
                                                  "quaternions come as -q: use the eigenvector of "
                                                  "the largest eigenvalue of M = Σ q qᵀ"),
