@@ -266,7 +266,15 @@ def test_a_students_session_leaves_the_repository_alone(browser, lab):
 
 
 ALL_NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
-MOVIE_NOTEBOOKS = {"07", "09", "10", "11"}
+def _has_movie(path):
+    """True if a committed lesson embeds a movie (an HTML output with a <video>)."""
+    cells = json.loads(path.read_text())["cells"]
+    return any("<video" in "".join(o.get("data", {}).get("text/html", ""))
+               for cell in cells for o in cell.get("outputs", []))
+
+
+MOVIE_NOTEBOOKS = {p.name[:2] for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")
+                   if _has_movie(p)}
 
 #: Every picture, movie, formula and widget in the notebook, measured against the output area or
 #: rendered markdown that holds it, and that against the notebook's visible width.
