@@ -13,6 +13,7 @@ import base64
 import hashlib
 import io
 import json
+import re
 import os
 import secrets
 import signal
@@ -204,6 +205,28 @@ WATCH_PICTURE = """() => {
     observer.observe(img, {attributes: true, attributeFilter: ['src']}); }"""
 
 
+def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
+    """(First of the browser tests, so that lesson 09 has not been run and saved yet.)
+    make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
+    without being marked modified, and no news pop-up covers the notebook."""
+    url, token, folder = lab
+    page = browser.new_page(viewport=LAPTOP)
+    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
+                           state="attached")
+    time.sleep(5)                                  # the news question came a few seconds in
+    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
+    toasts = page.locator(".Toastify__toast").all_inner_texts()
+    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
+    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
+    page.close()
+    log = (folder.parent / "lab.log").read_text(errors="replace")
+    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
+    assert not [t for t in toasts if "news" in t.lower()], toasts
+    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
+    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
+
+
 @pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
 def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     page = open_and_run_all(browser, lab, notebook)
@@ -273,6 +296,12 @@ def _has_movie(path):
                for cell in cells for o in cell.get("outputs", []))
 
 
+def _has_output(path, mime):
+    """True if a committed lesson has an output of this MIME type (a widget view, say)."""
+    cells = json.loads(path.read_text())["cells"]
+    return any(mime in o.get("data", {}) for cell in cells for o in cell.get("outputs", []))
+
+
 MOVIE_NOTEBOOKS = {p.name[:2] for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")
                    if _has_movie(p)}
 
@@ -337,7 +366,9 @@ def test_everything_fits_a_laptop_window(browser, lab, notebook):
     print(f"{notebook}: checked {fit['counts']}")
     assert fit["counts"]["img"] > 0, fit["counts"]
     assert (fit["counts"]["video"] > 0) == (notebook[:2] in MOVIE_NOTEBOOKS), fit["counts"]
-    assert (fit["counts"]["widget"] > 0) == (notebook in WIDGET_NOTEBOOKS), fit["counts"]
+    assert (fit["counts"]["widget"] > 0) == _has_output(ROOT / "notebooks" / notebook,
+                                                        "application/vnd.jupyter.widget-view+json"), \
+        fit["counts"]
     assert not fit["problems"], fit["problems"][:10]
     assert not stretched, f"widget pictures shown at another size than rendered: {stretched}"
     assert not cut, f"slider labels cut off: {cut}"
@@ -371,27 +402,6 @@ def wait_for_output(cell, text, timeout=60.0):
     pytest.fail(f"the check never showed {text!r}; it shows: {shown!r}")
 
 
-def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
-    """make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
-    without being marked modified, and no news pop-up covers the notebook."""
-    url, token, folder = lab
-    page = browser.new_page(viewport=LAPTOP)
-    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
-                           state="attached")
-    time.sleep(5)                                  # the news question came a few seconds in
-    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
-    toasts = page.locator(".Toastify__toast").all_inner_texts()
-    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
-    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
-    page.close()
-    log = (folder.parent / "lab.log").read_text(errors="replace")
-    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
-    assert not [t for t in toasts if "news" in t.lower()], toasts
-    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
-    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
-
-
 def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab):
     notebook = "exercises/02_quaternion_algebra/02_exercises.ipynb"
     page = open_and_run_all(browser, lab, notebook)
@@ -401,4 +411,6 @@ def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab)
     right = wait_for_output(check, "passed")
     page.close()
     assert "ij and ji are not equal" in wrong and "failed" not in right
-    assert wrong.strip().startswith("q3: not yet.") and right.strip().startswith("q3: right.")
+    first_line = lambda text: next(line for line in text.splitlines()  # noqa: E731
+                                   if line.strip() and not re.fullmatch(r"\[\d*\]:", line.strip()))
+    assert first_line(wrong).startswith("q3: not yet.") and first_line(right).startswith("q3: right.")

@@ -233,8 +233,6 @@ SCREENSHOT_PAGES = ("index", "lessons/06_lerp_nlerp_slerp", "lessons/09_animatin
                     "lessons/10_rotation_splines", "lessons/04_quaternions_and_matrices")
 
 
-@pytest.mark.parametrize("name, viewport", [("laptop", {"width": 1366, "height": 768}),
-                                            ("phone", {"width": 390, "height": 844})])
 def movies_in_lessons():
     """How many movies the committed lessons embed (each an HTML output with a <video>)."""
     count = 0
@@ -245,6 +243,8 @@ def movies_in_lessons():
     return count
 
 
+@pytest.mark.parametrize("name, viewport", [("laptop", {"width": 1366, "height": 768}),
+                                            ("phone", {"width": 390, "height": 844})])
 def test_everything_fits_laptop_and_phone(site, browser, name, viewport):
     """On every page, every image, movie, formula and 3D view is no wider than the block that
     holds it or the window (wide formulas scroll sideways), and no page is wider than the window.
