@@ -205,28 +205,6 @@ WATCH_PICTURE = """() => {
     observer.observe(img, {attributes: true, attributeFilter: ['src']}); }"""
 
 
-def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
-    """(First of the browser tests, so that lesson 09 has not been run and saved yet.)
-    make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
-    without being marked modified, and no news pop-up covers the notebook."""
-    url, token, folder = lab
-    page = browser.new_page(viewport=LAPTOP)
-    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
-                           state="attached")
-    time.sleep(5)                                  # the news question came a few seconds in
-    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
-    toasts = page.locator(".Toastify__toast").all_inner_texts()
-    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
-    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
-    page.close()
-    log = (folder.parent / "lab.log").read_text(errors="replace")
-    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
-    assert not [t for t in toasts if "news" in t.lower()], toasts
-    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
-    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
-
-
 @pytest.mark.parametrize("notebook", WIDGET_NOTEBOOKS)
 def test_last_slider_updates_a_real_picture(browser, lab, notebook):
     page = open_and_run_all(browser, lab, notebook)
@@ -400,6 +378,27 @@ def wait_for_output(cell, text, timeout=60.0):
             return shown
         time.sleep(0.5)
     pytest.fail(f"the check never showed {text!r}; it shows: {shown!r}")
+
+
+def test_a_lesson_opens_trusted_unmodified_and_without_news(browser, lab):
+    """make lab's copies are trusted (the server does not log "not trusted"), a lesson opens
+    without being marked modified, and no news pop-up covers the notebook."""
+    url, token, folder = lab
+    page = browser.new_page(viewport=LAPTOP)
+    page.goto(f"{url}/lab/workspaces/open/tree/09_animating_orientations.ipynb?token={token}&reset")
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000,
+                           state="attached")
+    time.sleep(5)                                  # the news question came a few seconds in
+    dirty = page.locator(".lm-TabBar-tab.jp-mod-dirty").count()
+    toasts = page.locator(".Toastify__toast").all_inner_texts()
+    playable = page.evaluate("() => [...document.querySelectorAll('video')].length")
+    page.screenshot(path=str(SCREENS / "laptop-09-opened.png"))
+    page.close()
+    log = (folder.parent / "lab.log").read_text(errors="replace")
+    assert dirty == 0, "the lesson's tab is marked modified right after opening it"
+    assert not [t for t in toasts if "news" in t.lower()], toasts
+    assert playable == 1, "the stored movie is not shown in the trusted, unrun lesson"
+    assert "not trusted" not in log, [l for l in log.splitlines() if "not trusted" in l][:3]
 
 
 def test_an_exercise_gives_feedback_for_a_wrong_and_a_right_answer(browser, lab):

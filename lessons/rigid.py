@@ -58,7 +58,7 @@ def slerp_lerp(a, b, t, origin=(0.0, 0.0, 0.0)):
 
 # ---- the movie: a body moved by several interpolations side by side ------------------------
 
-PANEL = (320, 320)
+PANEL = (288, 288)              # three panels: 864 px, within flight.MAX_WIDTH
 NOSE = np.array([1.0, 0.0, 0.0])               # the airplane's nose tip in body coordinates
 TAIL = np.array([-1.0, 0.0, 0.0])
 COLORS = {"slerp + lerp (centre)": "tab:orange", "slerp + lerp (nose)": "tab:purple",
