@@ -22,5 +22,6 @@ dependencies:
   - scipy>=1.14
   - pyyaml>=6.0
   - pytransform3d>=3.0
+  - rowan>=1.3
   - pip:
       - -e .

@@ -155,7 +155,7 @@ def test_from_matrix_and_from_axis_angle_broadcast(input1):
 
 def test_the_adapter_agrees_with_rowan_where_rowan_is_installed(input1, vector_inputs):
     """With the bench extra installed, rowan itself is the oracle for the adapter's results."""
-    rowan = pytest.importorskip("rowan")
+    import rowan                                    # in the test extra: the oracle always runs
     q, v = input1[:8, np.newaxis, :], vector_inputs[np.newaxis, :5, :]
     np.testing.assert_allclose(rowan_like.rotate(q, v), rowan.rotate(q, v), atol=1e-14)
     p = input1[np.newaxis, 20:25, :]
