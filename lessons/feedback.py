@@ -322,6 +322,13 @@ def diagnose(given, expected, mistakes, context, atol=1e-9, same=None, reveal=Tr
                f"question names")
 
 
+def name_the_mistake(given, mistakes, atol):
+    """Raise Hint with the message of the first typical wrong value that `given` matches."""
+    for wrong, message in mistakes:
+        if np.shape(wrong) == np.shape(given) and np.allclose(given, wrong, atol=atol, rtol=0):
+            raise Hint(message)
+
+
 def check_choice(choice, name, correct, why_not):
     """A multiple-choice answer: `correct` is the right letter, `why_not` explains the others."""
     if not isinstance(choice, str):

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, check_choice, diagnose, function_check, number, \
+from ..feedback import Hint, check_choice, diagnose, function_check, name_the_mistake, number, \
     random_unit_quaternions, value_check
 
 
@@ -71,9 +71,7 @@ def _predict_judge(angle):
         (180 + np.degrees(np.arccos(abs(d))), "that is more than 180 degrees: the shortest turn "
                                               "between two orientations is at most 180"),
     ]
-    for wrong, message in hints:
-        if abs(given - wrong) < 0.1:
-            raise Hint(message)
+    name_the_mistake(given, hints, atol=0.1)
     if abs(given - right) < 1:
         raise Hint(f"{given:g} is close, but not within 0.1 degree: compute it more exactly")
     if given > 180:

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, diagnose, function_check, number, numbers, \
+from ..feedback import Hint, diagnose, function_check, name_the_mistake, number, numbers, \
     random_unit_quaternions, value_check
 
 NOT_FROM_THE_LIBRARY = ("quatlib.slerp", "quatlib.nlerp", "quatlib.interpolate", "quatlib.power")
@@ -130,9 +130,7 @@ def _length_judge(length):
                                   "and what is the midpoint's distance for that angle?"),
         (np.cos(30), "np.cos takes radians, and check which angle you need"),
     ]
-    for wrong, message in hints:
-        if abs(given - wrong) < 1e-4:
-            raise Hint(message)
+    name_the_mistake(given, hints, atol=1e-4)
     raise Hint(f"{given:.4f} is not it: reread lesson 06 on lerp's midpoint (how far from the "
                f"centre is the midpoint of the chord between a and b?)")
 

@@ -4,8 +4,8 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, check_choice, diagnose, function_check, number, numbers, \
-    value_check
+from ..feedback import Hint, check_choice, diagnose, function_check, name_the_mistake, number, \
+    numbers, value_check
 
 
 def _speed_judge(speed):
@@ -20,9 +20,7 @@ def _speed_judge(speed):
              (30, "the keys are 1.5 s apart"),
              (np.radians(60) / 1.5, "that is in radians per second; give degrees per second"),
              (0.025, "that is seconds per degree: the speed is the angle divided by the time")]
-    for wrong, message in hints:
-        if abs(given - wrong) < 1e-3:
-            raise Hint(message)
+    name_the_mistake(given, hints, atol=1e-3)
     raise Hint(f"{given:g} is not it: slerp turns at a constant angular speed from one key to "
                f"the next (lesson 09)")
 

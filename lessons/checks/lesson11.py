@@ -4,8 +4,8 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, close, close_rotation, diagnose, function_check, number, numbers, \
-    random_unit_quaternions, shown, value_check
+from ..feedback import Hint, close, close_rotation, diagnose, function_check, name_the_mistake, \
+    number, numbers, random_unit_quaternions, shown, value_check
 
 
 def _view_inputs(seed):
@@ -116,9 +116,7 @@ def _arcball_judge(angle):
              (np.radians(120), "give the angle in degrees"),
              (np.radians(60), "give the angle in degrees, and recall w = cos(θ/2)"),
              (180, "that is a half turn; the turn depends on how far apart the points are")]
-    for wrong, message in hints:
-        if abs(given - wrong) < 1e-3:
-            raise Hint(message)
+    name_the_mistake(given, hints, atol=1e-3)
     raise Hint(f"{given:g} is not it: reread lesson 11's arcball, how its turn relates to the "
                f"angle between the two points")
 
