@@ -51,9 +51,9 @@ class Hint(AssertionError):
 class Check:
     """One question: how to collect the student's answer, and how to judge it."""
 
-    def __init__(self, kind, answer, judge, inputs=None, forbid=(), lesson=None):
+    def __init__(self, kind, answer, judge, inputs=None, forbid=()):
         self.kind, self.answer, self.judge = kind, answer, judge
-        self.inputs, self.forbid, self.lesson = inputs, tuple(forbid), lesson
+        self.inputs, self.forbid = inputs, tuple(forbid)
 
     def __call__(self, value, seed=0):
         """Check the student's object (in the kernel): raise Hint unless it is right."""
@@ -231,6 +231,12 @@ def _numeric(value):
         except ValueError:                      # ragged
             return None
     return None
+
+
+def shape_of(value):
+    """The shape of a student's value if it is numbers (ragged lists included: None), else None."""
+    array = _numeric(value)
+    return None if array is None else array.shape
 
 
 SHAPE_WORDS = {(): "one number", (3,): "3 numbers", (4,): "4 numbers [w, x, y, z]",

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, check_choice, close, diagnose, function_check, numbers, shown, \
+from ..feedback import Hint, shape_of, check_choice, close, diagnose, function_check, numbers, shown, \
     value_check
 
 
@@ -60,7 +60,7 @@ q1 = function_check("axis_angle_quaternion", _axis_angle_inputs, _axis_angle_jud
 
 
 def _turned_judge(turned):
-    if isinstance(turned, (list, tuple, np.ndarray)) and np.shape(turned) == (4,):
+    if shape_of(turned) == (4,):
         raise Hint("`turned` is a vector: give its 3 numbers (x, y, z), not a quaternion")
     given = numbers(turned, (3,), "`turned`")
     mistakes = [([0, -1, 0], "that is a turn by -90 degrees: with the axis pointing at you, a "

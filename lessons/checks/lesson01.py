@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, check_choice, diagnose, function_check, number, \
+from ..feedback import Hint, shape_of, check_choice, diagnose, function_check, number, \
     random_unit_quaternions, value_check
 
 
@@ -27,7 +27,7 @@ def _angle_judge(answers):
         trace = np.trace(R)
         expected = np.arccos(np.clip((trace - 1) / 2, -1, 1))
         context = f"a rotation by {np.degrees(expected):.4g} degrees"
-        if not isinstance(result, float) and result is not None and np.shape(result) == (3, 3):
+        if shape_of(result) == (3, 3):
             raise Hint(f"`rotation_angle(R)` must give one number, the angle, not a matrix ({context})")
         nan = ("np.arccos is defined on [-1, 1] only, and near 0 and 180 degrees rounding can put "
                "(tr R - 1) / 2 just outside: clip it first (np.clip)") \

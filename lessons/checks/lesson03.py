@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, close, close_rotation, diagnose, function_check, number, numbers, \
+from ..feedback import Hint, shape_of, close, close_rotation, diagnose, function_check, number, numbers, \
     random_unit_quaternions, shown, value_check
 from ..plain import Raised
 
@@ -22,7 +22,7 @@ def _rotate_judge(answers):
     for (q, v), result in answers:
         context = f"q = {shown(q, 3)}, v = {shown(v, 3)}"
         what = f"`rotate_vector(q, v)` for {context}"
-        if isinstance(result, (list, tuple, np.ndarray)) and np.shape(result) == (4,):
+        if shape_of(result) == (4,):
             raise Hint(f"{what} gave 4 numbers: the sandwich gives a pure quaternion <0, v'>; "
                        f"return its vector part (the last three)")
         given = numbers(result, (3,), what)

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, diagnose, function_check, numbers, random_unit_quaternions, shown, \
+from ..feedback import Hint, shape_of, diagnose, function_check, numbers, random_unit_quaternions, shown, \
     value_check
 
 
@@ -78,7 +78,7 @@ def _rotation_vector_judge(answers):
     for (q,), result in answers:
         context = f"q = {shown(q, 3)}"
         what = f"`rotation_vector(q)` for {context}"
-        if isinstance(result, (list, tuple, np.ndarray)) and np.shape(result) == (4,):
+        if shape_of(result) == (4,):
             raise Hint(f"{what} gave 4 numbers: the rotation vector is the 3-vector part "
                        f"(axis times angle); quatlib.log gives a pure quaternion <0, ...>")
         given = numbers(result, (3,), what)

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, check_choice, diagnose, function_check, name_the_mistake, number, \
+from ..feedback import Hint, shape_of, check_choice, diagnose, function_check, name_the_mistake, number, \
     numbers, value_check
 
 
@@ -56,8 +56,8 @@ def _speed_judge_path(answers):
     ((path, times), result), = list(answers)
     n = len(times)
     what = "`angular_speed(path, times)` on a path sampled at uneven times (signs flipping)"
-    if isinstance(result, (list, tuple, np.ndarray)) and np.size(result) in (n - 1, n) and np.ndim(result) == 1:
-        raise Hint(f"{what} gave {np.size(result)} speeds; there is one per interior sample "
+    if shape_of(result) in ((n - 1,), (n,)):
+        raise Hint(f"{what} gave {shape_of(result)[0]} speeds; there is one per interior sample "
                    f"i = 1 .. n - 2, so n - 2 = {n - 2}")
     nan = ("the path pauses for a few samples, where p . q is 1 up to rounding and can come out "
            "a hair above 1, outside np.arccos's [-1, 1]: clip it first")

@@ -4,7 +4,7 @@ import numpy as np
 
 import quatlib
 
-from ..feedback import Hint, close, close_rotation, diagnose, function_check, name_the_mistake, \
+from ..feedback import Hint, shape_of, close, close_rotation, diagnose, function_check, name_the_mistake, \
     number, numbers, random_unit_quaternions, shown, value_check
 
 
@@ -15,7 +15,7 @@ def _view_inputs(seed):
 def _view_judge(answers):
     for (q,), result in answers:
         context = f"q = {shown(q, 3)}"
-        if isinstance(result, (list, tuple, np.ndarray)) and np.shape(result) == (4, 4):
+        if shape_of(result) == (4, 4):
             raise Hint(f"`view_rotation(q)` must give the 3x3 rotation part, not the 4x4 view "
                        f"matrix ({context})")
         given = numbers(result, (3, 3), f"`view_rotation(q)` for {context}")
